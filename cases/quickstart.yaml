@@ -114,7 +114,40 @@ block_flow:
   stress_ratio: 1
   intake_pressure: 1 bar
 
+heat:
+  # Heat (docs/coupled-heat.md): friction heat of every contact into the granules and the barrel, contact
+  # conduction, the barrel's finite-volume model cooled by water bores; then the bridge to the steady state
+  # the test stand reaches after minutes (the DEM run covers 1.5 s of it).
+  initial_temperature: 20 degC    # granules, barrel and screw at the start
+  feed_temperature: 20 degC
+  mode: bridged
+  barrel:
+    outer_diameter: 90 mm         # feed bush of a 30 mm extruder (assumed; the seed paper gives none)
+    cooling:
+      kind: bores
+      pitch_diameter: 66 mm
+      count: 8
+      bore_diameter: 8 mm
+      heat_transfer_coefficient: 3000 W/(m^2 K)   # PHYSICS.md §7.2: water, turbulent, 6-8 mm bores
+      coolant_temperature: 20 degC
+    outer_heat_transfer_coefficient: 10 W/(m^2 K)
+    ambient_temperature: 20 degC
+  screw: adiabatic                # not cooled; no net exchange in steady operation (docs/coupled-heat.md)
+  thermocouples:                  # three axial positions, two depths each (the seed's test stand)
+    - {name: TC1_2mm, z: 70 mm, depth: 2 mm}
+    - {name: TC1_10mm, z: 70 mm, depth: 10 mm}
+    - {name: TC2_2mm, z: 90 mm, depth: 2 mm}
+    - {name: TC2_10mm, z: 90 mm, depth: 10 mm}
+    - {name: TC3_2mm, z: 110 mm, depth: 2 mm}
+    - {name: TC3_10mm, z: 110 mm, depth: 10 mm}
+  water_bath:                     # the seed's: 36 s of granules into 5 L of water
+    collect_time: 36 s
+    water_volume: 5 L
+    water_temperature: 20 degC
+    vessel_heat_capacity: 470 J/K # PHYSICS.md §8 example (1 kg steel); the seed's glass basin is not specified
+
 numerics:
+  coupling_interval: 1 ms         # heat windows (granule thermal time constants are minutes)
   dem:
     time_step_fraction: 0.2
     # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) reach about 30 % of

@@ -63,6 +63,7 @@ contact:
   normal_law: hysteretic          # the seed study's EDEM hysteretic spring (Walton-Braun)
 
 numerics:
+  coupling_interval: 1 ms         # heat windows
   dem:
     time_step_fraction: 0.2       # of the Rayleigh time of the smallest sphere (seed: 20 %)
 
@@ -105,6 +106,38 @@ feed_run:
   duration: 3 s
   measure_after: 1.5 s
   initial_fill: channel
+
+heat:
+  # The test stand's heat answers (docs/coupled-heat.md): thermocouples at three axial positions, two depths
+  # each (seed paper: type J, "three axial positions in two different depths"), water-cooled bores, the
+  # water bath of 36 s into 5 L; the bridge carries the DEM window to the thermal steady state.
+  initial_temperature: 20 degC
+  feed_temperature: 20 degC
+  mode: bridged
+  barrel:
+    outer_diameter: 90 mm         # assumed feed bush (the seed paper gives no drawing)
+    cooling:
+      kind: bores
+      pitch_diameter: 66 mm
+      count: 8
+      bore_diameter: 8 mm
+      heat_transfer_coefficient: 3000 W/(m^2 K)   # PHYSICS.md §7.2
+      coolant_temperature: 20 degC
+    outer_heat_transfer_coefficient: 10 W/(m^2 K)
+    ambient_temperature: 20 degC
+  screw: adiabatic
+  thermocouples:                  # after the opening (90 mm): at 1.5 D, 3.5 D and 5.5 D
+    - {name: TC1_2mm, z: 135 mm, depth: 2 mm}
+    - {name: TC1_10mm, z: 135 mm, depth: 10 mm}
+    - {name: TC2_2mm, z: 195 mm, depth: 2 mm}
+    - {name: TC2_10mm, z: 195 mm, depth: 10 mm}
+    - {name: TC3_2mm, z: 255 mm, depth: 2 mm}
+    - {name: TC3_10mm, z: 255 mm, depth: 10 mm}
+  water_bath:
+    collect_time: 36 s
+    water_volume: 5 L
+    water_temperature: 20 degC
+    vessel_heat_capacity: 470 J/K # PHYSICS.md §8 example; the seed's glass basin is not specified
 
 block_flow:
   bulk_density: 620 kg/m^3        # poured PA6 granules

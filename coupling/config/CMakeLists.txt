@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 # Case files: schema, YAML reading with validation, SI conversion (granutherm_config).
-add_library(granutherm_config src/schema.cpp src/case_reader.cpp src/case_schema.cpp src/feed_schema.cpp src/measured_schema.cpp)
+add_library(granutherm_config src/schema.cpp src/case_reader.cpp src/case_schema.cpp src/feed_schema.cpp src/heat_schema.cpp src/measured_schema.cpp)
 target_include_directories(granutherm_config PUBLIC include)
 target_link_libraries(granutherm_config PUBLIC granutherm_common fmt::fmt PRIVATE yaml-cpp granutherm_warnings)

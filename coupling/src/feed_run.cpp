@@ -31,6 +31,8 @@
 #include <cstdint>
 #include <cstring>
 #include <istream>
+#include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -44,6 +46,8 @@
 #include "granutherm/coupling/dem_checkpoint.hpp"
 #include "granutherm/coupling/dem_from_case.hpp"
 #include "granutherm/coupling/feed_from_case.hpp"
+#include "granutherm/coupling/feed_heat.hpp"
+#include "granutherm/coupling/feed_heat_answers.hpp"
 #include "granutherm/coupling/granule_frames.hpp"
 #include "granutherm/coupling/power_split.hpp"
 #include "granutherm/coupling/signals.hpp"
@@ -65,6 +69,7 @@ struct Departure {
   long long id;
   double mass_kg, time_s, x, y, z, entered_s;
   bool prefilled;
+  double T_K;  // temperature on leaving (heat), NaN without heat
 };
 
 // partner classes of the split: granule, barrel (incl. grooves, hopper rim), root, flight, end plate,
@@ -109,7 +114,7 @@ static_assert(sizeof(FeedState) == 448, "FeedState changed: update write_state/r
 // each key), u64 FNV-1a hash of these bytes; the System's checkpoint; the samplers `sizes` and `places`;
 // "FEED", the FeedState, u64 FNV-1a hash of the FEED part. Raw bytes in machine order (doubles bit-exact).
 constexpr char kFeedMagic[8] = {'G', 'T', 'F', 'E', 'E', 'D', 'C', 'K'};
-constexpr uint32_t kFeedVersion = 1;
+constexpr uint32_t kFeedVersion = 2;
 constexpr uint32_t kByteOrderMark = 0x01020304u;
 constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL, kFnvPrime = 0x100000001b3ULL;
 
@@ -243,6 +248,7 @@ void write_state(Writer& w, const FeedState& s) {
   for (const Departure& d : s.departed) {
     w.pod(d.id), w.pod(d.mass_kg), w.pod(d.time_s), w.pod(d.x), w.pod(d.y), w.pod(d.z), w.pod(d.entered_s);
     w.boolean(d.prefilled);
+    w.pod(d.T_K);
   }
   w.pod(s.left_total);
   w.boolean(s.measuring);
@@ -267,13 +273,14 @@ FeedState read_state(Reader& r) {
   s.next_id = r.pod<long long>("next_id"), s.prefilled = r.pod<long long>("prefilled");
   s.inserted = r.pod<long long>("inserted");
   s.entered = r.vec<double>("entered");
-  const uint64_t nd = r.count("departed", 57);
+  const uint64_t nd = r.count("departed", 65);
   for (uint64_t k = 0; k < nd; ++k) {
     Departure d{};
     d.id = r.pod<long long>("departed"), d.mass_kg = r.pod<double>("departed");
     d.time_s = r.pod<double>("departed"), d.x = r.pod<double>("departed"), d.y = r.pod<double>("departed");
     d.z = r.pod<double>("departed"), d.entered_s = r.pod<double>("departed");
     d.prefilled = r.boolean("departed");
+    d.T_K = r.pod<double>("departed");
     s.departed.push_back(d);
   }
   s.left_total = r.pod<long long>("left_total");
@@ -476,7 +483,8 @@ io::ResumePoint check_feed_checkpoint(const config::ResolvedCase& c, const std::
 io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Progress* progress,
                           StepBudget* budget, const FeedCheckpoints& checkpoints) {
   const bool restarting = !checkpoints.restart_from.empty();
-  const bool write_checkpoints = checkpoints.write && !budget;
+  // no checkpoints with heat yet: the thermal state is not in them (docs/restart.md)
+  const bool write_checkpoints = checkpoints.write && !budget && !c.has_section("heat");
   FeedState st;
   // 1. Materials, geometry, granule sizes, time step.
   DemMaterials mats = read_dem_materials(c);
@@ -577,6 +585,22 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   };
   set_zone(0.0);
 
+  // Heat (optional): granule nodes, the barrel's finite-volume model, the screw, thermocouples.
+  std::unique_ptr<FeedHeat> heat;
+  if (c.has_section("heat")) {
+    if (restarting)
+      c.fail("heat",
+             "restarting a feed run with heat is not supported yet (the thermal state is not in the "
+             "checkpoint): run it from the start");
+    heat = std::make_unique<FeedHeat>(c, FeedHeatGeometry{.bore_radius = Rb,
+                                                          .root_radius = Rs,
+                                                          .barrel_length = z_end,
+                                                          .outlet_z = z_out,
+                                                          .barrel_wall = sw.barrel,
+                                                          .root_wall = sw.screw_root,
+                                                          .flight_wall = sw.screw_flight});
+  }
+
   // 4. Initial fill: random sequential addition in the channel (no overlap, clear of every wall), up to a
   // solid fraction of 0.45 or until 100 tries per granule have been spent (about 0.3 is reached); a loose
   // start that the pressure compacts.
@@ -629,7 +653,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       grid[static_cast<size_t>((ck * ncx + cj) * ncx + ci)].push_back(static_cast<int>(pos.size()));
       pos.push_back(x), rad.push_back(r);
       volume += 4.0 / 3.0 * kPi * r * r * r;
-      sys.add_particle(next_id++, granule_mat, r, x);
+      const int i = sys.add_particle(next_id++, granule_mat, r, x);
+      if (heat) heat->add_granule(next_id - 1, sys.particles().mass[i], false);
       entered.push_back(-1.0);
       r = 0.5 * next_diameter();
     }
@@ -661,7 +686,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
         free = dot(d, d) >= rs * rs;
       }
       if (!free) continue;
-      sys.add_particle(next_id++, granule_mat, r, at);
+      const int i = sys.add_particle(next_id++, granule_mat, r, at);
+      if (heat) heat->add_granule(next_id - 1, sys.particles().mass[i], true);
       entered.push_back(sys.time());
       near.push_back(at), near_r.push_back(r);
       ++inserted;
@@ -722,7 +748,9 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   for (int k = 0; k < nseg; ++k)
     seg_volume[k] = derived.channel_area_m2 * (std::min((k + 1) * seg_len, z_out) - k * seg_len);
 
-  auto sample_contacts = [&] {
+  // The contacts' dissipation since the last reset by segment and partner; with `estimate` also the seed's
+  // estimator, the barrel stress and the fill (one sample).
+  auto sample_contacts = [&](bool estimate) {
     const auto& p = sys.particles();
     std::vector<int> index_of(static_cast<size_t>(next_id), -1);
     for (size_t i = 0; i < p.size(); ++i) index_of[p.id[i]] = static_cast<int>(i);
@@ -741,11 +769,12 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       const int k = segment_of(z);
       const int cls = r.wall < 0 ? kGranule : class_of_wall(r.wall);
       seg_diss[k][cls] += r.dissipated;
-      if (r.ended || r.overlap <= 0.0) continue;
+      if (!estimate || r.ended || r.overlap <= 0.0) continue;
       const int e = cls == kGranule ? 2 : cls == kBarrel ? 0 : (cls == kRoot || cls == kFlight) ? 1 : -1;
       if (e >= 0) sv[k][e] += r.sliding_speed, sf[k][e] += r.tangential_force, ++nx[k][e];
       if (cls == kBarrel) seg_stress[k] += std::max(r.normal_force, 0.0) / (2.0 * kPi * Rb * seg_len);
     }
+    if (!estimate) return;
     for (int k = 0; k < nseg; ++k)
       for (int e = 0; e < 3; ++e)
         if (nx[k][e] > 0) seg_est[k][e] += sv[k][e] * sf[k][e] / static_cast<double>(nx[k][e]);
@@ -755,8 +784,16 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
             4.0 / 3.0 * kPi * std::pow(p.radius[i], 3) / seg_volume[segment_of(p.x[i].z)];
     ++samples;
   };
+  // Every contact's dissipation since the last reset is harvested (segment sums while measuring, heat), then
+  // reset: at every sample, and before granules leave (their contacts' share would be lost with them).
+  auto harvest = [&](bool estimate) {
+    if (measuring) sample_contacts(estimate);
+    if (heat) heat->collect(sys);
+    sys.reset_contact_dissipation();  // also keeps the record of ended contacts short
+  };
 
   st.next_sample = sample_dt, st.next_insert = insert_dt;
+  double next_window = heat ? heat->interval_s() : 0.0;
   const double checkpoint_dt = c.si("numerics.checkpoint_interval");
   st.next_checkpoint = checkpoint_dt;
   double& next_frame = st.next_frame;
@@ -856,11 +893,16 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       measuring = true;
       at_start = sys.ledger();
       t_start = sys.time();
+      if (heat) {  // a coupling window ends where the measurement starts
+        heat->collect(sys);
+        heat->advance(sys, false);
+        heat->start_measuring();
+      }
       sys.reset_contact_dissipation();
       next_sample = sys.time() + sample_dt;
     }
     if (sys.time() >= next_frame - 0.5 * cfg.dt) {
-      write_granule_frame(out, sys, nullptr);
+      write_granule_frame(out, sys, heat ? heat->sphere_temperatures(sys) : std::vector<double>{});
       next_frame += frame_dt;
     }
     // Removal and insertion between steps, before the next one, so that the ledger's state (updated by the
@@ -870,10 +912,15 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       const auto& p = sys.particles();
       const double t = sys.time();
       const double leave_at = z_out;
+      const bool leaving =
+          std::any_of(p.x.begin(), p.x.end(), [&](const dem::Vec3& x) { return x.z >= leave_at; });
+      if (leaving && (measuring || heat)) harvest(false);
       for (size_t i = 0; i < p.size(); ++i) {
         if (!(p.x[i].z >= leave_at)) continue;
         const long long id = p.id[i];
-        departed.push_back({id, p.mass[i], t, p.x[i].x, p.x[i].y, p.x[i].z, entered[id], entered[id] < 0.0});
+        const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
+        departed.push_back(
+            {id, p.mass[i], t, p.x[i].x, p.x[i].y, p.x[i].z, entered[id], entered[id] < 0.0, T});
         ++left_total;
         if (measuring) mass_left_window += p.mass[i];
         sys.remove_particle_at(static_cast<int>(i));
@@ -895,25 +942,31 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       bin_torque[b] += m, ++bin_steps[b];
     }
     if (t >= next_sample - 0.5 * cfg.dt) {
-      if (measuring) sample_contacts();
-      sys.reset_contact_dissipation();  // also keeps the record of ended contacts short
+      harvest(true);
+      // a heat window ends at the first sample at or after its end (whole multiples of the sample interval)
+      if (heat && t >= next_window - 0.5 * cfg.dt) {
+        heat->advance(sys, measuring);
+        while (next_window <= t + 0.5 * cfg.dt) next_window += heat->interval_s();
+      }
       next_sample += sample_dt;
     }
     if (t >= next_series - 0.5 * cfg.dt) {
       const auto& l = sys.ledger();
-      out.append_timeseries(
-          {{"time", t},
-           {"granules", static_cast<double>(sys.particles().size())},
-           {"granules_left", static_cast<double>(left_total)},
-           {"torque_Nm", drive_torque()},
-           {"kinetic_J", l.kinetic + l.rotational},
-           {"dissipated_J", l.total_dissipated()},
-           {"drive_work_J", l.wall_work.at(sw.screw_root) + l.wall_work.at(sw.screw_flight)},
-           {"outlet_work_J", -l.zone_work},
-           {"ledger_residual_J", l.residual()},
-           {"granules_in_outlet_zone", static_cast<double>(sys.spheres_in_outlet_zone())},
-           {"outlet_zone_force_N", -sys.outlet_zone_force()},
-           {"measuring", measuring ? 1.0 : 0.0}});
+      io::TimeseriesRecord row{
+          {"time", t},
+          {"granules", static_cast<double>(sys.particles().size())},
+          {"granules_left", static_cast<double>(left_total)},
+          {"torque_Nm", drive_torque()},
+          {"kinetic_J", l.kinetic + l.rotational},
+          {"dissipated_J", l.total_dissipated()},
+          {"drive_work_J", l.wall_work.at(sw.screw_root) + l.wall_work.at(sw.screw_flight)},
+          {"outlet_work_J", -l.zone_work},
+          {"ledger_residual_J", l.residual()},
+          {"granules_in_outlet_zone", static_cast<double>(sys.spheres_in_outlet_zone())},
+          {"outlet_zone_force_N", -sys.outlet_zone_force()},
+          {"measuring", measuring ? 1.0 : 0.0}};
+      if (heat) append_heat_columns(row, *heat);
+      out.append_timeseries(row);
       next_series += series_dt;
     }
     if (progress)
@@ -924,7 +977,12 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   if (budget) budget->timed_wall_s = loop_wall, budget->particle_steps = particle_steps;
   if (write_checkpoints) save_checkpoint();  // a later run may extend this one (docs/restart.md)
-  write_granule_frame(out, sys, nullptr);
+  if (heat) {                                // the last, partial window
+    heat->collect(sys);
+    sys.reset_contact_dissipation();
+    heat->advance(sys, measuring);
+  }
+  write_granule_frame(out, sys, heat ? heat->sphere_temperatures(sys) : std::vector<double>{});
   // the throughput's stationarity bins, from the outlet log (the granules that left while measuring)
   if (measuring)
     for (const Departure& d : departed)
@@ -934,11 +992,14 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
 
   // The outlet log: one row per granule that left (kill-safe: replaced atomically).
   {
-    std::string csv = "id,mass_kg,time_s,x_m,y_m,z_m,entered_s,residence_s\n";
-    for (const Departure& d : departed)
-      csv += fmt::format("{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{},{}\n", d.id, d.mass_kg, d.time_s, d.x, d.y,
+    std::string csv = "id,mass_kg,time_s,x_m,y_m,z_m,entered_s,residence_s";
+    csv += heat ? ",T_degC\n" : "\n";
+    for (const Departure& d : departed) {
+      csv += fmt::format("{},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{},{}", d.id, d.mass_kg, d.time_s, d.x, d.y,
                          d.z, d.prefilled ? std::string("") : fmt::format("{:.9g}", d.entered_s),
                          d.prefilled ? std::string("") : fmt::format("{:.9g}", d.time_s - d.entered_s));
+      csv += heat ? fmt::format(",{:.6f}\n", d.T_K - 273.15) : "\n";
+    }
     io::atomic_write_file(out.directory() / "outlet_granules.csv", csv);
   }
 
@@ -1114,6 +1175,17 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       b["specific_drive_power_J_per_g"] = pw.specific_energy_j_kg * 1e-3;
     }
     s["block_flow"] = b;
+  }
+  if (heat) {
+    FeedRunFacts f{.window_s = window,
+                   .mass_flow_kg_s = throughput,
+                   .drive_power_W = drive_power,
+                   .outlet_work_W = outlet / window,
+                   .dem_dissipated_J = e.total_dissipated(),
+                   .outlet = {}};
+    for (const Departure& d : departed)
+      if (d.time_s >= t_start) f.outlet.push_back({.mass = d.mass_kg, .T = d.T_K});
+    add_heat_answers(s, c, *heat, f, out.directory());
   }
   return s;
 }

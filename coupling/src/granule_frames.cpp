@@ -11,6 +11,16 @@ namespace gt::coupling {
 // One row per sphere; multi-sphere bodies add `body_id` (-1 for a free sphere) and the body's orientation
 // quaternion (w, x, y, z; body frame -> world) on each of its spheres.
 void write_granule_frame(io::RunOutput& out, const dem::System& sys, const BedHeat* heat) {
+  std::vector<double> temperature;
+  if (heat) {
+    const auto& p = sys.particles();
+    temperature.resize(p.size());
+    for (size_t i = 0; i < p.size(); ++i) temperature[i] = heat->sphere_temperature_K(p, static_cast<int>(i));
+  }
+  write_granule_frame(out, sys, std::span<const double>(temperature));
+}
+
+void write_granule_frame(io::RunOutput& out, const dem::System& sys, std::span<const double> temperature) {
   const auto& p = sys.particles();
   const size_t n = p.size();
   const bool bodies = !sys.bodies().empty();
@@ -33,11 +43,7 @@ void write_granule_frame(io::RunOutput& out, const dem::System& sys, const BedHe
   out.begin_frame(sys.step_count(), sys.time());
   out.set_spheres(pos, rad, id);
   out.add_field("velocity", vel, 3);
-  if (heat) {
-    std::vector<double> temperature(n);
-    for (size_t i = 0; i < n; ++i) temperature[i] = heat->sphere_temperature_K(p, static_cast<int>(i));
-    out.add_field("temperature", temperature);
-  }
+  if (!temperature.empty()) out.add_field("temperature", temperature);
   if (bodies) {
     out.add_field("body_id", body, 1);
     out.add_field("body_orientation", orient, 4);

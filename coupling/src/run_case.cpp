@@ -30,6 +30,53 @@ namespace gt::coupling {
 
 namespace {
 
+// The test-stand answers of a feed run with heat.
+void print_feed_heat(const io::Json& s) {
+  const auto& h = s.at("heat");
+  if (h.contains("bridge")) {
+    const auto& b = h.at("bridge");
+    fmt::print(
+        "  heat                      mode bridged: {:.4g} min of operation after the DEM window, {} "
+        "(stored energy changing at {:.2g} of the heat input)\n",
+        b.at("time_s").as_double() / 60.0, b.at("steady").as_bool() ? "steady" : "NOT steady yet",
+        b.at("storage_rate_rel").as_double());
+  } else {
+    fmt::print(
+        "  heat                      mode coupled: from the DEM window alone (the barrel has warmed for "
+        "{:.3g} s only)\n",
+        s.at("simulated_time_s").as_double());
+  }
+  if (s.contains("thermocouples")) {
+    fmt::print("  thermocouples            ");
+    for (const auto& t : s.at("thermocouples").as_array())
+      fmt::print(" {} {:.3f} degC,", t.at("name").as_string(), t.at("T_degC").as_double());
+    fmt::print("\n");
+  }
+  fmt::print("  barrel heat flow          {:.4g} W into the barrel through the bore",
+             s.at("barrel_heat_flow_W").as_double());
+  if (s.contains("barrel_heat_flow_thermocouples_W"))
+    fmt::print(" (implied by the thermocouple pairs: {:.4g} W)",
+               s.at("barrel_heat_flow_thermocouples_W").as_double());
+  fmt::print("\n  granule outlet T          {:.4g} degC (feed {:.4g} degC)\n",
+             s.at("granule_outlet_T_mean_degC").as_double(), s.at("granule_feed_T_degC").as_double());
+  if (s.contains("water_bath")) {
+    const auto& w = s.at("water_bath");
+    fmt::print(
+        "  water bath                {:.4g} kg of granules ({:.4g} s) into {:.4g} kg water at {:.4g} degC: "
+        "T_mix {:.4f} degC\n",
+        w.at("granule_mass_kg").as_double(), w.at("collect_s").as_double(), w.at("water_kg").as_double(),
+        w.at("T_water0_degC").as_double(), w.at("T_mix_degC").as_double());
+  }
+  if (s.contains("enthalpy_balance_W")) {
+    const auto& e = s.at("enthalpy_balance_W");
+    fmt::print(
+        "  enthalpy balance          m_dot dh {:.4g} W + pressure work {:.4g} W = W_diss {:.4g} W + Q_dot "
+        "{:.4g} W; residual {:.3g} W ({:.2g} % of W_diss)\n",
+        e.at("m_dot_dh").as_double(), e.at("pressure_work").as_double(), e.at("W_diss").as_double(),
+        e.at("Q_dot").as_double(), e.at("residual").as_double(), 100.0 * e.at("residual_rel").as_double());
+  }
+}
+
 void print_answers(const io::Json& s) {
   fmt::print("\nanswers ({:.4g} s simulated, {} granules, {} threads, wall time {:.1f} s)\n",
              s.at("simulated_time_s").as_double(), s.at("granules").at("count").as_int(),
@@ -82,7 +129,8 @@ void print_answers(const io::Json& s) {
     }
   }
   fmt::print("  drive power               {:.4g} W\n", s.at("drive_power_W").as_double());
-  if (s.contains("heat")) {
+  if (s.contains("heat") && s.contains("heat_mode")) print_feed_heat(s);
+  if (s.contains("heat") && !s.contains("heat_mode")) {
     const auto& h = s.at("heat");
     fmt::print("  granule temperature       mean {:.4g} degC (min {:.4g}, max {:.4g})\n",
                h.at("granule_T_mean_degC").as_double(), h.at("granule_T_min_degC").as_double(),
@@ -183,8 +231,12 @@ int run_case(const RunOptions& opt) {
   for (const auto& [k, v] : result.as_object()) s[k] = v;
   io::write_json_atomically(opt.out_dir / "summary.json", s);
   print_answers(s);
-  fmt::print("\noutput: {}/run.h5, run.xmf (ParaView), summary.json{}\n", opt.out_dir.string(),
-             feed ? ", outlet_granules.csv" : "");
+  fmt::print(
+      "\noutput: {}/run.h5, run.xmf (ParaView), summary.json{}\n", opt.out_dir.string(),
+      feed ? std::string(", outlet_granules.csv") +
+                 (c.has_section("heat") ? ", channel_temperature.csv" : "") +
+                 (c.has_section("heat") && c.text("heat.mode") == "bridged" ? ", bridge_history.csv" : "")
+           : std::string());
   return kExitOk;
 }
 

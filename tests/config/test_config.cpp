@@ -91,18 +91,23 @@ TEST(Quickstart, LoadsWithSIValuesAndListsDefaults) {
   // The resolved YAML echoes user values and the defaults applied.
   EXPECT_NE(c.yaml().find("yield_strength: 70 MPa"), std::string::npos) << c.yaml();
   EXPECT_NE(c.yaml().find("frame_interval: 1 ms"), std::string::npos) << c.yaml();
-  // No physical parameter is ever defaulted: only numerics, output and the documented model choices.
-  for (const auto& entry : d)
-    EXPECT_TRUE(entry.rfind("numerics.", 0) == 0 || entry.rfind("output.", 0) == 0 ||
-                entry.rfind("contact.", 0) == 0)
-        << entry;
+  // No physical parameter is ever defaulted: only numerics, output and the documented model choices
+  // (contact laws; heat: mode, screw model, sensor lag, the bridge's and the barrel mesh's numerics, the
+  // seed's water-bath procedure, 36 s into 5 L at 20 degC, which issue 7 makes the default).
+  auto allowed_default = [](const std::string& entry) {
+    for (const char* prefix :
+         {"numerics.", "output.", "contact.", "heat.mode ", "heat.screw ", "heat.bridge.", "heat.water_bath.",
+          "heat.barrel.radial_cells ", "heat.barrel.axial_cell_length ", "heat.barrel.radial_growth ",
+          "heat.barrel.heat_capacity_scale "})
+      if (entry.rfind(prefix, 0) == 0) return true;
+    // an ideal sensor unless a lag is given (the steady answers do not depend on it)
+    return entry.rfind("heat.thermocouples[", 0) == 0 && entry.find("].time_constant ") != std::string::npos;
+  };
+  for (const auto& entry : d) EXPECT_TRUE(allowed_default(entry)) << entry;
   // The same holds for the default case (the reduced test stand) and the full-size cases.
   for (const char* f : {"quickstart.yaml", "test_stand_30mm.yaml", "screw_60mm.yaml"}) {
     ResolvedCase q = load_case(std::string(GT_SOURCE_DIR) + "/cases/" + f, case_schema());
-    for (const auto& entry : q.defaults_applied())
-      EXPECT_TRUE(entry.rfind("numerics.", 0) == 0 || entry.rfind("output.", 0) == 0 ||
-                  entry.rfind("contact.", 0) == 0)
-          << f << ": " << entry;
+    for (const auto& entry : q.defaults_applied()) EXPECT_TRUE(allowed_default(entry)) << f << ": " << entry;
   }
 }
 

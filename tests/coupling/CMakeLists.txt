@@ -9,3 +9,7 @@ add_dependencies(test_bath_cli granutherm)
 # Explicit per-step contact conduction (the b1-heat benchmark's pass) against analytic rates.
 gt_add_test(NAME test_contact_conduction SOURCES test_contact_conduction.cpp LIBS granutherm_contact_conduction
             LABELS unit coupling)
+# Heat in the feed section (issue 7): conduction-only and adiabatic energy accounts, the bridged answers.
+gt_add_test(NAME test_feed_heat SOURCES test_feed_heat.cpp LIBS granutherm_coupling granutherm_io granutherm_common
+            LABELS unit coupling)
+add_dependencies(test_feed_heat granutherm)

@@ -119,6 +119,9 @@ struct ThermalIntegrator::Impl {
   std::vector<std::int64_t> rows, cols;
   std::vector<double> vals, diag;
   std::size_t nq = 0;
+  // CVode has stepped since the instance was created or re-initialised: only then may CVodeGetQuad be
+  // called (its output time is undefined before the first step)
+  bool advanced = false;
   std::vector<std::string> term_names;  // quadrature names at CVodeQuadInit
   bool pattern_dirty = false;
 
@@ -303,7 +306,7 @@ void ThermalIntegrator::build() {
 }
 
 void ThermalIntegrator::harvest_quadratures() {
-  if (!impl_ || impl_->nq == 0) return;
+  if (!impl_ || impl_->nq == 0 || !impl_->advanced) return;
   sunrealtype tq = 0.0;
   check(CVodeGetQuad(impl_->cv.get(), &tq, impl_->yQ.get()), "CVodeGetQuad");
   const double* q = N_VGetArrayPointer(impl_->yQ.get());
@@ -324,6 +327,7 @@ void ThermalIntegrator::sync() {
     net_.pack_state(N_VGetArrayPointer(impl_->y.get()));
     check(CVodeReInit(impl_->cv.get(), t_, impl_->y.get()), "CVodeReInit");
     if (impl_->nq > 0) check(CVodeQuadReInit(impl_->cv.get(), impl_->yQ.get()), "CVodeQuadReInit");
+    impl_->advanced = false;
     state_seen_ = net_.state_version();
     ++base_stats_.reinits;
   }
@@ -360,6 +364,7 @@ void ThermalIntegrator::advance(double t_target) {
     base_stats_ = stats();  // CVodeReInit zeroes CVODE's counters
     check(CVodeReInit(cv, t_, impl_->y.get()), "CVodeReInit");
     if (impl_->nq > 0) check(CVodeQuadReInit(cv, impl_->yQ.get()), "CVodeQuadReInit");
+    impl_->advanced = false;
     ++base_stats_.reinits;
   }
   check(CVodeSetStopTime(cv, t_target), "CVodeSetStopTime");
@@ -376,6 +381,7 @@ void ThermalIntegrator::advance(double t_target) {
           "a negative or non-finite conductance or source, or tolerances too tight; see the CVODE statistics";
       throw SimulationError(d);
     }
+    impl_->advanced = true;
   }
   t_ = tret;
   net_.unpack_state(N_VGetArrayPointer(impl_->y.get()));
@@ -432,10 +438,15 @@ EnergyAccount ThermalIntegrator::energy_account() {
   for (auto& term : terms)
     if (auto it = quad_done_.find(term.name); it != quad_done_.end()) term.joules = it->second;
   if (impl_ && impl_->nq > 0) {
-    sunrealtype tq = 0.0;
-    check(CVodeGetQuad(impl_->cv.get(), &tq, impl_->yQ.get()), "CVodeGetQuad");
-    const double* cur = N_VGetArrayPointer(impl_->yQ.get());
-    for (std::size_t i = 0; i < impl_->nq && i < terms.size(); ++i) terms[i].joules += cur[i];
+    if (impl_->advanced) {
+      sunrealtype tq = 0.0;
+      check(CVodeGetQuad(impl_->cv.get(), &tq, impl_->yQ.get()), "CVodeGetQuad");
+      // by name: the network's terms may have changed since this instance was built
+      const double* cur = N_VGetArrayPointer(impl_->yQ.get());
+      for (std::size_t i = 0; i < impl_->nq; ++i)
+        for (auto& term : terms)
+          if (term.name == impl_->term_names[i]) term.joules += cur[i];
+    }
     std::vector<double> H(net_.state_size());
     net_.pack_state(H.data());
     net_.quadrature_rates(H.data(), rate.data());

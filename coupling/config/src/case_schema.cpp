@@ -9,6 +9,7 @@
 
 #include "granutherm/config/case.hpp"
 #include "granutherm/config/feed_schema.hpp"
+#include "granutherm/config/heat_schema.hpp"
 
 namespace gt::config {
 
@@ -161,18 +162,6 @@ std::shared_ptr<Schema> shear_bed_section() {
   s->quantity("plate_max_speed", u::kVelocity, positive(), "m/s",
               "servo: the plate moves at most this fast (v = v_max (F_target - F)/F_target)")
       .defaults_to("0.5 m/s");
-  return s;
-}
-
-std::shared_ptr<Schema> heat_section() {
-  auto s = std::make_shared<Schema>(
-      "Heat in the shear bed: friction heat from every contact (exact DEM dissipation) into lumped granule "
-      "temperatures, contact conduction, walls held at a temperature or adiabatic (docs/shear-bed.md). The "
-      "granule and wall materials need their `thermal` sections.");
-  s->temperature("initial_temperature", "temperature of the granules at the start");
-  s->temperature("bottom_wall_temperature", "bottom wall held at this temperature; absent: adiabatic")
-      .optional();
-  s->temperature("top_plate_temperature", "top plate held at this temperature; absent: adiabatic").optional();
   return s;
 }
 
@@ -349,7 +338,7 @@ const Schema& case_schema() {
         .optional();
     s.section("shear_bed", shear_bed_section(), "a sheared granule bed (the DEM verification geometry)")
         .optional();
-    s.section("heat", heat_section(), "heat in the shear bed (optional)").optional();
+    s.section("heat", heat_section(), "heat: granule temperatures, walls, barrel, bath (optional)").optional();
     s.section("screw", screw_section(), "the screw (feed-section cases)").optional();
     s.section("barrel", barrel_section(), "the barrel and its hopper opening (feed-section cases)")
         .optional();
@@ -363,14 +352,7 @@ const Schema& case_schema() {
     s.cross_check(check_interactions);
     s.cross_check(check_granules_and_walls);
     s.cross_check(check_thermal);
-    s.cross_check([](const ResolvedCase& c, const std::string&) {
-      if (!c.has_section("heat")) return;
-      if (!c.has_section("shear_bed"))
-        c.fail("heat", "heat is modelled in the shear-bed scenario only (for now)");
-      for (const std::string key : {"granules.material", "shear_bed.wall_material"})
-        if (!c.has_section("materials." + c.text(key) + ".thermal"))
-          c.fail("materials." + c.text(key), "heat needs this material's `thermal` section");
-    });
+    s.cross_check(check_heat);
     s.cross_check(check_feed);
     s.cross_check([](const ResolvedCase& c, const std::string&) {
       if (c.has_section("shear_bed") && (!c.has("granules.material") || !c.has("gravity")))
