@@ -2,10 +2,12 @@
 // `granutherm bath`: water-bath mixing temperature (forward, from a granule mass and temperature)
 // and its inverse (the mean granule temperature from a measured T_mix, with its uncertainty table).
 // Values carry units ("0.49 kg" or two words: 0.49 kg); every bad value exits 2 naming the option.
-// From a run's output folder: not available yet (no coupled run writes the outlet population).
+// From a run's output folder (--run): the bath of a feed run with heat, redone from its summary.
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -14,6 +16,7 @@
 #include "granutherm/common/error.hpp"
 #include "granutherm/common/units.hpp"
 #include "granutherm/coupling/water_bath.hpp"
+#include "granutherm/io/json.hpp"
 
 namespace gt::app {
 
@@ -29,6 +32,7 @@ struct BathOptions {
   Words u_T_mix, u_water_T, u_water, u_granule_mass, u_vessel, u_heat_loss;
   std::string material;
   std::string run_dir;
+  std::string population;
 };
 
 std::string joined(const Words& w) {
@@ -111,10 +115,95 @@ void print_inputs(const BathOptions& o, const std::string& label, double m_g, co
   fmt::print("  heat loss      {:.6g} J (+ = lost from granules + water + vessel)\n", b.heat_loss);
 }
 
+// `--run OUT`: the bath of a finished feed run with heat, from its summary.json (granule c_p(T), outlet
+// temperature, throughput, the case's bath) and, with --population window, its outlet log (the DEM window's
+// granules with their own temperatures, scaled to the collected mass). Options given override the run's bath.
+int run_bath_of_run(const BathOptions& o) {
+  const std::filesystem::path dir(o.run_dir);
+  const std::filesystem::path file = dir / "summary.json";
+  if (!std::filesystem::exists(file)) bad("--run", o.run_dir, "a run's output folder with summary.json");
+  io::Json s;
+  try {
+    s = io::read_json_file(file);
+  } catch (const std::exception& e) {
+    bad("--run", file.string(), std::string("a readable summary.json: ") + e.what());
+  }
+  if (!s.contains("water_bath") || !s.contains("heat") || !s.at("heat").contains("granule_cp"))
+    bad("--run", o.run_dir, "a feed-section run with heat that conveyed (its summary has `water_bath`)");
+  const auto& wb = s.at("water_bath");
+  const auto& cpj = s.at("heat").at("granule_cp");
+  std::vector<double> T, v;
+  for (const auto& x : cpj.at("temperatures_K").as_array()) T.push_back(x.as_double());
+  for (const auto& y : cpj.at("values_J_per_kg_K").as_array()) v.push_back(y.as_double());
+  const thermal::EnthalpyCurve g(T.size() == 1 ? thermal::PiecewiseLinearTable::constant(v[0], "run c_p")
+                                               : thermal::PiecewiseLinearTable(T, v, "run c_p"),
+                                 kC);
+  const thermal::EnthalpyCurve w = coupling::water_enthalpy();
+  coupling::WaterBath b;
+  b.T_water0 = o.water_T.empty()
+                   ? wb.at("T_water0_degC").as_double() + kC
+                   : absolute_T("--water-T", o.water_T, kC, kC + 100.0, "liquid water: 0-100 degC");
+  if (o.water.empty()) {
+    b.water_mass = wb.at("water_kg").as_double();
+  } else {
+    const auto [wv, wdim] = quantity("--water", o.water, {u::kMass, u::kVolume}, false,
+                                     "a mass (4.99 kg) or a volume at T_w0 (5 L); must be > 0");
+    b.water_mass = wdim == 1 ? coupling::water_mass_from_volume(wv, b.T_water0) : wv;
+  }
+  b.vessel_heat_capacity = o.vessel.empty() ? wb.at("vessel_J_per_K").as_double()
+                                            : non_negative("--vessel", o.vessel, u::kHeatCapacity, "470 J/K");
+  if (!o.heat_loss.empty())
+    b.heat_loss = quantity("--heat-loss", o.heat_loss, {u::kEnergy}, false, "an energy, e.g. 50 J").first;
+  const double t_c =
+      o.collect.empty() ? wb.at("collect_s").as_double() : positive("--collect", o.collect, u::kTime, "36 s");
+  const double mdot = s.at("throughput_kg_per_h").as_double() / 3600.0;
+  const double m_g = mdot * t_c;
+  std::vector<coupling::GranuleParcel> parcels;
+  std::string from;
+  if (o.population == "window") {
+    // the DEM window's outlet granules (outlet_granules.csv, time >= measure_after)
+    const double t0 = s.at("feed_section").at("measure_after_s").as_double();
+    std::ifstream csv(dir / "outlet_granules.csv");
+    std::string line;
+    std::getline(csv, line);
+    if (line.find("T_degC") == std::string::npos)
+      bad("--run", o.run_dir, "an outlet_granules.csv with temperatures (a run with heat)");
+    double m = 0.0;
+    while (std::getline(csv, line)) {
+      std::vector<std::string> col;
+      size_t a = 0;
+      for (size_t k = line.find(',');; k = line.find(',', a)) {
+        col.push_back(line.substr(a, k == std::string::npos ? std::string::npos : k - a));
+        if (k == std::string::npos) break;
+        a = k + 1;
+      }
+      if (col.size() < 9 || std::stod(col[2]) < t0) continue;
+      parcels.push_back({.mass = std::stod(col[1]), .T = std::stod(col[8]) + kC});
+      m += parcels.back().mass;
+    }
+    if (parcels.empty()) bad("--run", o.run_dir, "granules that left during the measurement window");
+    for (auto& p : parcels) p.mass *= m_g / m;
+    from = fmt::format("the DEM window's {} outlet granules, scaled to {:.4g} kg", parcels.size(), m_g);
+  } else {
+    const double T_out = s.at("granule_outlet_T_mean_degC").as_double() + kC;
+    parcels.push_back({.mass = m_g, .T = T_out});
+    from = fmt::format("{:.4g} kg at the run's outlet temperature {:.3f} degC ({})", m_g, T_out - kC,
+                       s.contains("heat_mode") ? s.at("heat_mode").as_string() : std::string("?"));
+  }
+  const auto r = coupling::mix_temperature(parcels, g, b, w);
+  fmt::print("water bath of the run {} (PHYSICS.md §8)\n", o.run_dir);
+  fmt::print("  granules       {}\n", from);
+  fmt::print("                 (throughput {:.4g} kg/h x {:.4g} s)\n", mdot * 3600.0, t_c);
+  fmt::print("  water          {:.6g} kg at {:.4f} degC, vessel {:.6g} J/K, heat loss {:.6g} J\n",
+             b.water_mass, b.T_water0 - kC, b.vessel_heat_capacity, b.heat_loss);
+  fmt::print("T_mix = {:.4f} degC (bath rise {:+.4f} K; the run's summary: {:.4f} degC)\n", r.T_mix - kC,
+             r.T_mix - b.T_water0, wb.at("T_mix_degC").as_double());
+  return kExitOk;
+}
+
 int run_bath(const BathOptions& o) {
-  if (!o.run_dir.empty())
-    bad("--run", o.run_dir,
-        "not available yet: no coupled run writes the outlet granule population; give the numbers instead");
+  if (!o.run_dir.empty()) return run_bath_of_run(o);
+  if (!o.population.empty()) bad("--population", o.population, "only with --run");
   std::string label;
   const thermal::EnthalpyCurve g = granule_curve(o, label);
   const thermal::EnthalpyCurve w = coupling::water_enthalpy();
@@ -232,7 +321,15 @@ void register_bath(CLI::App& app, Action& action) {
   q("--uncertainty-granule-mass", o->u_granule_mass, "of the granule mass, e.g. 2 g");
   q("--uncertainty-vessel", o->u_vessel, "of the vessel heat capacity, e.g. 50 J/K");
   q("--uncertainty-heat-loss", o->u_heat_loss, "of the heat loss, e.g. 20 J");
-  cmd->add_option("--run", o->run_dir, "a finished run's output folder (not available yet)");
+  cmd->add_option(
+      "--run", o->run_dir,
+      "a finished feed run with heat: its bath (summary.json); --water, --water-T, --vessel, --collect, "
+      "--heat-loss override the run's");
+  cmd->add_option(
+         "--population", o->population,
+         "with --run: steady (default: all at the run's outlet temperature) or window (the DEM window's "
+         "outlet granules with their own temperatures)")
+      ->check(CLI::IsMember({"steady", "window"}));
   cmd->callback([&action, o] { action = [o] { return run_bath(*o); }; });
 }
 

@@ -43,6 +43,14 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
   // The DEM window (fully coupled): always reported, the answers' source in mode coupled.
   io::Json h = heat.summary();
   h["dem_dissipated_total_J"] = f.dem_dissipated_J;
+  {  // the granules' c_p(T), so that `granutherm bath --run` redoes the bath with the run's own material
+    io::Json cp = io::Json::object(), T = io::Json::array(), v = io::Json::array();
+    for (double x : hg.cp_table().x()) T.push_back(x);
+    for (double y : hg.cp_table().y()) v.push_back(y);
+    cp["temperatures_K"] = T;
+    cp["values_J_per_kg_K"] = v;
+    h["granule_cp"] = cp;
+  }
   io::Json win = io::Json::object();
   win["window_s"] = f.window_s;
   win["bore_heat_flow_W"] = wf.bore_W;
@@ -58,6 +66,11 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
     for (const auto& p : f.outlet) m += p.mass, H += p.mass * (hg.h(p.T) - hg.h(T_feed));
     win["granule_outlet_T_mean_degC"] = T_out_window - kC;
     win["outlet_enthalpy_flow_W"] = H / f.window_s;  // sum m (h(T) - h(T_feed)) of the granules that left
+  }
+  {
+    std::vector<double> now;
+    for (size_t i = 0; i < heat.thermocouples().size(); ++i) now.push_back(heat.thermocouples().reading(i));
+    if (!now.empty()) win["thermocouples_at_end"] = thermocouples_json(heat.thermocouples(), now);
   }
   h["dem_window"] = win;
 

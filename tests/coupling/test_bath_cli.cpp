@@ -99,7 +99,8 @@ TEST(BathCli, BadOptionsExitTwoNamingTheOption) {
        "--material", "PA6"},
       {"bath --granule-mass 0.49 kg --material PA6 --water 5 L --water-T 20 degC --granule-T 40 degC",
        "--vessel", "470 J/K"},
-      {kBath + "--run out/", "--run", "not available yet"},
+      {"bath --run /nonexistent/run", "--run", "summary.json"},
+      {kBath + "--population window", "--population", "only with --run"},
   };
   for (const auto& b : bad) {
     Result r = run(b.args);

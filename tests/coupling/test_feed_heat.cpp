@@ -179,6 +179,15 @@ TEST(FeedHeat, BridgedRunAnswersEveryRowAndItsBalancesClose) {
   EXPECT_NE(header.find("T_degC"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "channel_temperature.csv"));
   EXPECT_TRUE(fs::exists(out / "bridge_history.csv"));
+  // `granutherm bath --run` redoes the bath from the run's summary (the run's own c_p and bath)
+  const gt::test::Result br = gt::test::run_granutherm("bath --run " + out.string());
+  ASSERT_EQ(br.code, 0) << br.output;
+  const auto at = br.output.find("T_mix = ");
+  ASSERT_NE(at, std::string::npos) << br.output;
+  EXPECT_NEAR(std::stod(br.output.substr(at + 8)), w.at("T_mix_degC").as_double(), 1e-4) << br.output;
+  const gt::test::Result bw = gt::test::run_granutherm("bath --run " + out.string() + " --population window");
+  EXPECT_EQ(bw.code, 0) << bw.output;
+  EXPECT_NE(bw.output.find("outlet granules"), std::string::npos) << bw.output;
 }
 
 TEST(FeedHeat, BadHeatInputIsRefusedWithTheKey) {

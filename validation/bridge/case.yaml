@@ -1,0 +1,168 @@
+# Validation case of the bridge (validation/bridge/run.py, docs/coupled-heat.md): the quickstart's machine
+# with a 30 mm opening at 450 rpm, run 9 s so that the fully coupled DEM run itself reaches the thermal
+# steady state (granules: several residence times; barrel: its heat capacity scaled by 1e-3 in both the DEM
+# run and the bridge, which leaves the steady state unchanged). The measurement window (6-9 s) gives the
+# fully coupled answers; the bridge, started from that window, gives the bridged ones.
+# granutherm quickstart — the default case: a reduced 30 mm test stand of the seed study.
+#
+# What it is: the seed study's 30 mm feed section (cases/test_stand_30mm.yaml) with the real bore, channel
+# depth h = 5.5 mm, square pitch t = D = 30 mm and the real shear modulus G = 600 MPa (Pi_N in the seed's
+# range), flood-fed with PA6-like spheres through a hopper opening, conveying against 36 bar at the outlet
+# (the low end of the seed's 36-164 bar window).
+# What is reduced, and why (so that it answers in a few minutes on 2 cores, within about 1.5e9
+# particle-steps):
+#   - granule size: 4 mm spheres (the seed's largest; 3 mm in the full test stand): fewer granules;
+#   - screw length: a 60 mm hopper opening (seed: 90 mm) and 2 D of screw after it (seed: 6 D);
+#   - simulated time: 1.5 s (7.5 revolutions at 300 rpm) from a channel filled at the start, measured over
+#     the last 0.6 s once throughput and torque have settled.
+# Why it conveys: barrel friction 0.4 against a screw at 0.1 (the ends of the seed's external range):
+# block-flow theory says this smooth bore can build 36 bar over 2 D (`granutherm check` prints the stall
+# check); with equal frictions it stalls (docs/blockflow.md).
+# What to expect (about 3 minutes on one core; 850 granules, 7e8 particle-steps): throughput about 14 kg/h
+# (stationary), torque about 5.7 N m, drive power about 180 W, specific drive power about 47 J/g, the
+# energy ledger closed to about 1e-6 of the drive work. The outlet zone applies only the part of the set
+# back pressure that its fill carries (printed as "outlet zone mean force ... of the set ..."; here about
+# 58 %, i.e. about 21 bar): 4 mm granules in a 5.5 mm channel pack far below the bulk value (about 0.45
+# upstream, less in the zone). Asking for the full force at a lower fill (zone_full_solid_fraction 0.3)
+# drives the hysteretic PA6 contacts (K1 = 5 R* Y, Y = 70 MPa) in the force chains past the overlap guard
+# of 30 % of the radius: the run stops with that diagnosis.
+case:
+  name: bridge_validation
+  description: >-
+    Reduced seed-study 30 mm test stand: 60 mm hopper opening, 2 D of screw, 4 mm PA6-like spheres, 36 bar.
+
+materials:
+  PA6:
+    density: 1150 kg/m^3          # seed table
+    shear_modulus: 600 MPa        # seed table: the real, unreduced modulus (PHYSICS.md §0, Pi_N check)
+    poisson_ratio: 0.43           # seed table
+    yield_strength: 70 MPa
+    yield_strength_source: "PA6 tensile yield strength, dry, 70-80 MPa (typical datasheet range); the seed paper gives none"
+    thermal:
+      library: PA6
+  barrel_steel:
+    density: 7850 kg/m^3          # low-alloy barrel steel (PHYSICS.md §7.2)
+    shear_modulus: 80 GPa
+    poisson_ratio: 0.30
+    yield_strength: 800 MPa
+    yield_strength_source: "42CrMo4 quenched and tempered, R_p0.2 >= 750 MPa (EN 10083-3)"
+    thermal:
+      library: steel
+  screw_steel:
+    density: 7850 kg/m^3          # nitrided screw steel
+    shear_modulus: 80 GPa
+    poisson_ratio: 0.30
+    yield_strength: 800 MPa
+    yield_strength_source: "as the barrel steel (EN 10083-3)"
+    thermal:
+      library: steel
+
+interactions:
+  - between: [PA6, PA6]           # internal: seed table COR 0.65, COF 0.4-0.7, rolling 0.01
+    restitution: 0.65
+    sliding_friction: 0.5
+    rolling_friction: 0.01
+  - between: [PA6, barrel_steel]  # external: seed table COR 0.75, COF 0.1-0.4 (upper end: the barrel)
+    restitution: 0.75
+    sliding_friction: 0.4
+    rolling_friction: 0.01
+  - between: [PA6, screw_steel]   # external, lower end: a polished screw
+    restitution: 0.75
+    sliding_friction: 0.1
+    rolling_friction: 0.01
+
+contact:
+  normal_law: hysteretic          # the seed study's EDEM hysteretic spring (Walton-Braun)
+
+gravity: 9.81 m/s^2
+
+granules:
+  material: PA6
+  shape: sphere
+  diameter: 4 mm                  # seed range 2-4 mm
+  diameter_sd: 2.5 %
+  diameter_limit: 5 %             # the seed's distribution limits
+
+screw:
+  diameter: 30 mm
+  channel_depth: 5.5 mm           # h/D = 0.18 (seed 0.15-0.2)
+  lead: 30 mm                     # square pitch
+  flight_width: 3 mm
+  flight_clearance: 0.1 mm        # below the smallest granule radius (PHYSICS.md §4.1)
+  flight_edge_radius: 0.3 mm
+  root_fillet_radius: 1 mm
+  speed: 450 rpm                  # seed 150-640 rpm for D = 30 mm
+  material: screw_steel
+
+barrel:
+  material: barrel_steel
+  hopper_opening_length: 30 mm    # shorter than the quickstart: less hold-up, shorter residence
+  hopper_opening_angle: 90 deg
+  length_after_hopper: 60 mm      # 2 D (seed: 6 D)
+
+hopper:
+  material: barrel_steel
+  height: 20 mm
+  fill_level: 16 mm
+
+outlet:
+  back_pressure: 36 bar
+  zone_length: 20 mm
+
+feed_run:
+  duration: 9 s
+  measure_after: 6 s
+  initial_fill: channel
+
+block_flow:
+  bulk_density: 620 kg/m^3        # poured PA6 granules
+  stress_ratio: 1
+  intake_pressure: 1 bar
+
+heat:
+  # Heat (docs/coupled-heat.md): friction heat of every contact into the granules and the barrel, contact
+  # conduction, the barrel's finite-volume model cooled by water bores; then the bridge to the steady state
+  # the test stand reaches after minutes (the DEM run covers 1.5 s of it).
+  initial_temperature: 20 degC    # granules, barrel and screw at the start
+  feed_temperature: 20 degC
+  mode: bridged
+  barrel:
+    outer_diameter: 90 mm         # feed bush of a 30 mm extruder (assumed; the seed paper gives none)
+    heat_capacity_scale: 1e-3     # both runs: the barrel reaches its steady state within the DEM run
+    cooling:
+      kind: bores
+      pitch_diameter: 66 mm
+      count: 8
+      bore_diameter: 8 mm
+      heat_transfer_coefficient: 3000 W/(m^2 K)   # PHYSICS.md §7.2: water, turbulent, 6-8 mm bores
+      coolant_temperature: 20 degC
+    outer_heat_transfer_coefficient: 10 W/(m^2 K)
+    ambient_temperature: 20 degC
+  screw: adiabatic                # not cooled; no net exchange in steady operation (docs/coupled-heat.md)
+  thermocouples:                  # three axial positions, two depths each (the seed's test stand)
+    - {name: TC1_2mm, z: 40 mm, depth: 2 mm}
+    - {name: TC1_10mm, z: 40 mm, depth: 10 mm}
+    - {name: TC2_2mm, z: 60 mm, depth: 2 mm}
+    - {name: TC2_10mm, z: 60 mm, depth: 10 mm}
+    - {name: TC3_2mm, z: 80 mm, depth: 2 mm}
+    - {name: TC3_10mm, z: 80 mm, depth: 10 mm}
+  water_bath:                     # the seed's: 36 s of granules into 5 L of water
+    collect_time: 36 s
+    water_volume: 5 L
+    water_temperature: 20 degC
+    vessel_heat_capacity: 470 J/K # PHYSICS.md §8 example (1 kg steel); the seed's glass basin is not specified
+
+numerics:
+  coupling_interval: 1 ms         # heat windows (granule thermal time constants are minutes)
+  dem:
+    time_step_fraction: 0.2
+    # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) reach about 30 % of
+    # the radius in the strongest force chains of the outlet zone (seen at 150 rpm); the guard that stops a
+    # run on runaway overlap sits above that. Overlaps this large are beyond the law's small-strain basis.
+    max_overlap_fraction: 0.45
+  feed:
+    zone_full_solid_fraction: 0.42  # 4 mm spheres in a 5.5 mm channel pack far below the bulk value
+
+output:
+  frame_interval: 500 ms
+  timeseries_interval: 1 ms
