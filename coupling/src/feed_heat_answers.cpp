@@ -82,6 +82,7 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
   if (bridged) {
     br = run_bridge(c, heat, mdot);
     io::atomic_write_file(out_dir / "bridge_history.csv", br.history_csv);
+    io::atomic_write_file(out_dir / "barrel_temperature.csv", br.barrel_csv);
     for (size_t j = 0; j < br.slice_z.size(); ++j)
       slice_T_bridge[static_cast<size_t>(heat.barrel().bin_at(br.slice_z[j]))] = br.slice_T_K[j];
     csv += ",T_bridged_degC";
@@ -124,6 +125,7 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
         "DEM throughput; sources and conductances are the DEM window's means (docs/coupled-heat.md)";
     h["bridge"] = b;
   } else {
+    io::atomic_write_file(out_dir / "barrel_temperature.csv", barrel_field_csv(heat.barrel()));
     const auto& tc = heat.thermocouples();
     for (size_t i = 0; i < tc.size(); ++i) tc_T.push_back(tc.reading(i));
     bore_W = wf.bore_W, screw_W = wf.screw_W, T_out = f.outlet.empty() ? T_feed : T_out_window;

@@ -24,6 +24,15 @@ io::Json thermocouples_json(const thermal::Thermocouples& tc, const std::vector<
   return a;
 }
 
+std::string barrel_field_csv(const thermal::Barrel& b) {
+  std::string csv = "z_m,r_m,T_degC\n";
+  for (int iz = 0; iz < b.nz(); ++iz)
+    for (int ir = 0; ir < b.nr(); ++ir)
+      csv += fmt::format("{:.6g},{:.6g},{:.6f}\n", b.node_z(iz), b.node_radius(ir),
+                         b.temperature_at(b.node_z(iz), b.node_radius(ir)) - 273.15);
+  return csv;
+}
+
 BridgeResult run_bridge(const config::ResolvedCase& c, FeedHeat& heat, double mdot) {
   const SliceStatistics& st = heat.statistics();
   const double w = st.window_s;
@@ -138,6 +147,7 @@ BridgeResult run_bridge(const config::ResolvedCase& c, FeedHeat& heat, double md
   const auto& hc = net.curve(curve);
   r.stream_dh_W = mdot * (hc.h(r.outlet_T_K) - hc.h(heat.feed_temperature_K()));
   for (thermal::NodeId n : cells) r.slice_T_K.push_back(net.temperature(n));
+  r.barrel_csv = barrel_field_csv(barrel);
   for (size_t i = 0; i < tc.size(); ++i) r.thermocouple_T_K.push_back(tc.reading(i));
   r.thermocouple_heat_flow_W =
       heat.pairs().empty() ? 0.0

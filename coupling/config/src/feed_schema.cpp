@@ -81,7 +81,7 @@ std::shared_ptr<Schema> feed_run_section() {
               "start of the measurement window (discard the start-up before it)");
   s->choice("initial_fill", {"empty", "channel"},
             "empty: the hopper fills the channel; channel: the channel starts filled (loose lattice, solid "
-            "fraction about 0.5) to skip the filling transient");
+            "fraction about 0.3) to skip the filling transient");
   return s;
 }
 

@@ -32,8 +32,9 @@ struct FeedRunFacts {
   std::vector<GranuleParcel> outlet;  ///< granules that left during the window, with their temperatures
 };
 
-/// Adds the answers to the summary `s`; writes OUT/bridge_history.csv (mode bridged) and
-/// OUT/channel_temperature.csv (granule temperature along the channel).
+/// Adds the answers to the summary `s`; writes OUT/bridge_history.csv (mode bridged),
+/// OUT/channel_temperature.csv (granule temperature along the channel) and OUT/barrel_temperature.csv (the
+/// barrel field: bridged, at the steady state; coupled, at the end of the DEM run).
 void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat, const FeedRunFacts& f,
                       const std::filesystem::path& out_dir);
 

@@ -42,10 +42,14 @@ struct BridgeResult {
   double granule_sources_W = 0.0, barrel_sources_W = 0.0, screw_sources_W = 0.0;
   double thermocouple_heat_flow_W = 0.0;  ///< implied by the pairs (cylindrical Fourier law), + = outwards
   std::string history_csv;                ///< time_s, stored energy, outlet T, flows, thermocouples
+  std::string barrel_csv;                 ///< the barrel field at the end (barrel_field_csv)
 };
 
 /// Runs the bridge for the window gathered in `heat`, at throughput m_dot [kg/s].
 BridgeResult run_bridge(const config::ResolvedCase& c, FeedHeat& heat, double mass_flow_kg_s);
+
+/// The barrel's cell temperatures, one row per cell: z_m, r_m, T_degC (the thermal model's field).
+std::string barrel_field_csv(const thermal::Barrel& barrel);
 
 /// Thermocouple readings and the heat flow their pairs imply, for the summary.
 io::Json thermocouples_json(const thermal::Thermocouples& tc, const std::vector<double>& readings_K);
