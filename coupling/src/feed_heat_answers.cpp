@@ -33,10 +33,12 @@ void append_heat_columns(io::TimeseriesRecord& row, const FeedHeat& heat) {
 
 void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat, const FeedRunFacts& f,
                       const std::filesystem::path& out_dir) {
-  const bool bridged = c.text("heat.mode") == "bridged";
+  const double mdot = f.mass_flow_kg_s;
+  // the bridge needs a throughput: with none, the answers are the DEM window's (and the summary says why)
+  const bool bridge_wanted = c.text("heat.mode") == "bridged";
+  const bool bridged = bridge_wanted && mdot > 0.0;
   const thermal::EnthalpyCurve& hg = heat.granule_curve();
   const double T_feed = heat.feed_temperature_K();
-  const double mdot = f.mass_flow_kg_s;
   const FeedHeat::WindowFlows wf = heat.window_flows();
   const SliceStatistics& st = heat.statistics();
 
@@ -125,6 +127,11 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
         "DEM throughput; sources and conductances are the DEM window's means (docs/coupled-heat.md)";
     h["bridge"] = b;
   } else {
+    if (bridge_wanted) {
+      io::Json b = io::Json::object();
+      b["note"] = "not run: nothing left the outlet in the measurement window (no throughput to bridge)";
+      h["bridge"] = b;
+    }
     io::atomic_write_file(out_dir / "barrel_temperature.csv", barrel_field_csv(heat.barrel()));
     const auto& tc = heat.thermocouples();
     for (size_t i = 0; i < tc.size(); ++i) tc_T.push_back(tc.reading(i));
@@ -133,7 +140,7 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
       tc_flow = thermal::implied_barrel_heat_flow(tc, heat.pairs(), 0.0, heat.barrel_spec().length);
   }
   s["granule_feed_T_degC"] = T_feed - kC;
-  s["heat_mode"] = bridged ? "bridged" : "coupled";
+  s["heat_mode"] = bridged ? "bridged" : "coupled";  // bridged asked, no throughput: coupled, with a note
   if (!tc_T.empty()) s["thermocouples"] = thermocouples_json(heat.thermocouples(), tc_T);
   s["barrel_heat_flow_W"] = bore_W;
   if (!heat.pairs().empty()) s["barrel_heat_flow_thermocouples_W"] = tc_flow;

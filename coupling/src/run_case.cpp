@@ -33,7 +33,7 @@ namespace {
 // The test-stand answers of a feed run with heat.
 void print_feed_heat(const io::Json& s) {
   const auto& h = s.at("heat");
-  if (h.contains("bridge")) {
+  if (h.contains("bridge") && h.at("bridge").contains("time_s")) {
     const auto& b = h.at("bridge");
     fmt::print(
         "  heat                      mode bridged: {:.4g} min of operation after the DEM window, {} "
@@ -43,8 +43,9 @@ void print_feed_heat(const io::Json& s) {
   } else {
     fmt::print(
         "  heat                      mode coupled: from the DEM window alone (the barrel has warmed for "
-        "{:.3g} s only)\n",
-        s.at("simulated_time_s").as_double());
+        "{:.3g} s only){}\n",
+        s.at("simulated_time_s").as_double(),
+        h.contains("bridge") ? "; bridge " + h.at("bridge").at("note").as_string() : std::string());
   }
   if (s.contains("thermocouples")) {
     fmt::print("  thermocouples            ");

@@ -190,6 +190,17 @@ TEST(FeedHeat, BridgedRunAnswersEveryRowAndItsBalancesClose) {
   EXPECT_NE(bw.output.find("outlet granules"), std::string::npos) << bw.output;
 }
 
+// A frictionless barrel conveys nothing: there is no throughput to bridge, so the answers are the DEM
+// window's, and the summary says why instead of failing the run.
+TEST(FeedHeat, NoThroughputFallsBackToTheCoupledAnswers) {
+  const gt::io::Json s = run_ok("stalled", "--set 'interactions[1].sliding_friction=0'");
+  EXPECT_EQ(s.at("throughput_kg_per_h").as_double(), 0.0);
+  EXPECT_EQ(s.at("heat_mode").as_string(), "coupled");
+  EXPECT_NE(s.at("heat").at("bridge").at("note").as_string().find("nothing left"), std::string::npos);
+  EXPECT_TRUE(s.contains("thermocouples"));
+  EXPECT_FALSE(s.contains("water_bath"));  // no granules to collect
+}
+
 TEST(FeedHeat, BadHeatInputIsRefusedWithTheKey) {
   const fs::path out = scratch("bad");
   auto run = [&](const std::string& set) { return gt::test::run_granutherm("check " + kCase + " " + set); };

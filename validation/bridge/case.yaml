@@ -1,5 +1,5 @@
 # Validation case of the bridge (validation/bridge/run.py, docs/coupled-heat.md): the quickstart's machine
-# with a 30 mm opening at 450 rpm, run 9 s so that the fully coupled DEM run itself reaches the thermal
+# at 450 rpm (20.7 kg/h in validation/feed_speed; residence about 3 s), run 9 s so that the fully coupled DEM run itself reaches the thermal
 # steady state (granules: several residence times; barrel: its heat capacity scaled by 1e-3 in both the DEM
 # run and the bridge, which leaves the steady state unchanged). The measurement window (6-9 s) gives the
 # fully coupled answers; the bridge, started from that window, gives the bridged ones.
@@ -96,7 +96,7 @@ screw:
 
 barrel:
   material: barrel_steel
-  hopper_opening_length: 30 mm    # shorter than the quickstart: less hold-up, shorter residence
+  hopper_opening_length: 60 mm    # as the quickstart (a 30 mm opening at 450 rpm conveyed nothing in 9 s)
   hopper_opening_angle: 90 deg
   length_after_hopper: 60 mm      # 2 D (seed: 6 D)
 
@@ -140,12 +140,12 @@ heat:
     ambient_temperature: 20 degC
   screw: adiabatic                # not cooled; no net exchange in steady operation (docs/coupled-heat.md)
   thermocouples:                  # three axial positions, two depths each (the seed's test stand)
-    - {name: TC1_2mm, z: 40 mm, depth: 2 mm}
-    - {name: TC1_10mm, z: 40 mm, depth: 10 mm}
-    - {name: TC2_2mm, z: 60 mm, depth: 2 mm}
-    - {name: TC2_10mm, z: 60 mm, depth: 10 mm}
-    - {name: TC3_2mm, z: 80 mm, depth: 2 mm}
-    - {name: TC3_10mm, z: 80 mm, depth: 10 mm}
+    - {name: TC1_2mm, z: 70 mm, depth: 2 mm}
+    - {name: TC1_10mm, z: 70 mm, depth: 10 mm}
+    - {name: TC2_2mm, z: 90 mm, depth: 2 mm}
+    - {name: TC2_10mm, z: 90 mm, depth: 10 mm}
+    - {name: TC3_2mm, z: 110 mm, depth: 2 mm}
+    - {name: TC3_10mm, z: 110 mm, depth: 10 mm}
   water_bath:                     # the seed's: 36 s of granules into 5 L of water
     collect_time: 36 s
     water_volume: 5 L
