@@ -46,6 +46,16 @@ dem::ContactModel read_contact_model(const config::ResolvedCase& c) {
   return m;
 }
 
+dem::SystemConfig read_system_numerics(const config::ResolvedCase& c, const dem::ContactModel& model,
+                                       double dt, double d_min) {
+  dem::SystemConfig cfg;
+  cfg.dt = dt;
+  cfg.skin = c.si("numerics.dem.neighbor_skin_fraction") * d_min;
+  cfg.model = model;
+  cfg.max_overlap_fraction = c.si("numerics.dem.max_overlap_fraction");
+  return cfg;
+}
+
 std::vector<double> read_granule_diameters(const config::ResolvedCase& c, size_t n) {
   const double mean = c.si("granules.diameter");
   return dem::truncated_normal_diameters(n, mean, c.si("granules.diameter_sd") * mean,

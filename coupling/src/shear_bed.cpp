@@ -83,15 +83,11 @@ io::Json run_shear_bed(const config::ResolvedCase& c, io::RunOutput& out, Progre
   const Geometry g = fill_geometry(c, extent);
   const double area = g.length * g.width;
   const double pressure = c.si("shear_bed.normal_pressure");
-  dem::SystemConfig cfg;
+  dem::SystemConfig cfg = read_system_numerics(c, model, ts.chosen_s, dmin);
   cfg.box.lo = {0.0, 0.0, -2.0 * dmin};
   cfg.box.hi = {g.length, g.width, g.plate_z + 4.0 * dmin};
   cfg.box.periodic = {true, true, false};
   cfg.gravity = {0.0, 0.0, -c.si("gravity")};
-  cfg.dt = ts.chosen_s;
-  cfg.skin = c.si("numerics.dem.neighbor_skin_fraction") * dmin;
-  cfg.model = model;
-  cfg.max_overlap_fraction = c.si("numerics.dem.max_overlap_fraction");
   dem::System sys(cfg, mats.table);
   sys.add_wall(dem::Wall::plane({0, 0, 0}, {0, 0, 1}, wall_mat, "bottom_wall"));
   sys.add_wall(dem::Wall::plane({0, 0, g.plate_z}, {0, 0, -1}, wall_mat, "top_plate")
@@ -201,14 +197,13 @@ io::Json run_shear_bed(const config::ResolvedCase& c, io::RunOutput& out, Progre
   // 5. Answers over the shear window.
   const dem::EnergyLedger& e = sys.ledger();
   const double window = sys.time() - t_shear_start;
+  WindowLedger ledger = ledger_change(e, at_shear_start);
   const double drive = e.wall_work.at(kBottom) - at_shear_start.wall_work.at(kBottom);
   const double outlet = -(e.wall_work.at(kPlate) - at_shear_start.wall_work.at(kPlate));
-  const double dkin = (e.kinetic + e.rotational) - (at_shear_start.kinetic + at_shear_start.rotational);
-  const double dpot = e.potential - at_shear_start.potential;
-  const double delastic = e.elastic - at_shear_start.elastic;
-  const double dissipated = e.total_dissipated() - at_shear_start.total_dissipated();
-  const double residual = drive - outlet - dkin - dpot - delastic - dissipated;
-  const double scale = std::abs(drive) + std::abs(outlet);
+  ledger.drive_work = drive, ledger.outlet_work = outlet;
+  ledger.residual = drive - outlet - ledger.kinetic_change - ledger.potential_change -
+                    ledger.elastic_stored_change - ledger.dissipated;
+  ledger.scale = std::abs(drive) + std::abs(outlet);
 
   io::Json partner = io::Json::object();
   partner["granule"] = class_power(e, at_shear_start, 0, window);
@@ -242,15 +237,7 @@ io::Json run_shear_bed(const config::ResolvedCase& c, io::RunOutput& out, Progre
   s["drive_power_W"] = drive / window;
   s["power_by_partner_W"] = partner;
   s["power_by_mechanism_W"] = mechanism;
-  const io::Json ledger = ledger_json({.drive_work = drive,
-                                       .dissipated = dissipated,
-                                       .kinetic_change = dkin,
-                                       .potential_change = dpot,
-                                       .elastic_stored_change = delastic,
-                                       .outlet_work = outlet,
-                                       .residual = residual,
-                                       .scale = scale});
-  s["energy_ledger_J"] = ledger;
+  s["energy_ledger_J"] = ledger_json(ledger);
   io::Json bed = io::Json::object();
   bed["window_s"] = window;
   bed["set_pressure_Pa"] = pressure;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Case file -> granular-dynamics objects: the material table with its pair properties, the contact
-// model and the granule size distribution. One place, so every scenario reads them the same way.
+// model, the System's numerics and the granule size distribution. One place, so every scenario reads them
+// the same way.
 #pragma once
 
 #include <map>
@@ -10,6 +11,7 @@
 #include "granutherm/config/case.hpp"
 #include "granutherm/dem/clump.hpp"
 #include "granutherm/dem/material.hpp"
+#include "granutherm/dem/system.hpp"
 
 namespace gt::coupling {
 
@@ -25,6 +27,11 @@ DemMaterials read_dem_materials(const config::ResolvedCase& c);
 
 /// contact.* -> the contact model.
 dem::ContactModel read_contact_model(const config::ResolvedCase& c);
+
+/// numerics.dem.* -> the System's numerics: the time step `dt`, the neighbor skin (a fraction of `d_min`,
+/// the smallest sphere diameter), the contact model, the overlap limit. The scenario adds box and gravity.
+dem::SystemConfig read_system_numerics(const config::ResolvedCase& c, const dem::ContactModel& model,
+                                       double dt, double d_min);
 
 /// n granule diameters from granules.* (normal, truncated), reproducible from numerics.seed.
 std::vector<double> read_granule_diameters(const config::ResolvedCase& c, size_t n);

@@ -35,6 +35,17 @@ struct WindowLedger {
   double drive_work = 0, dissipated = 0, kinetic_change = 0, potential_change = 0, elastic_stored_change = 0;
   double outlet_work = 0, carried_in = 0, carried_out = 0, residual = 0, scale = 0;
 };
+/// The changes of the granules' energy between `then` and `now` that every window ledger has: kinetic
+/// (translation and rotation), potential, elastic stored, dissipated; the scenario adds the works, what was
+/// carried in and out, the residual and the scale.
+inline WindowLedger ledger_change(const dem::EnergyLedger& now, const dem::EnergyLedger& then) {
+  WindowLedger w;
+  w.kinetic_change = (now.kinetic + now.rotational) - (then.kinetic + then.rotational);
+  w.potential_change = now.potential - then.potential;
+  w.elastic_stored_change = now.elastic - then.elastic;
+  w.dissipated = now.total_dissipated() - then.total_dissipated();
+  return w;
+}
 inline io::Json ledger_json(const WindowLedger& w) {
   io::Json j = io::Json::object();
   j["drive_work"] = w.drive_work;

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// The feed-section run's contact samples (feed_run.cpp step 5): the axial segments of the measurement
+// (numerics.feed.segments_per_lead per lead, up to the outlet plane), the partner class of each wall, and
+// what one sample adds to the FeedState: the dissipation by segment and partner, the seed paper's
+// estimator, the barrel normal stress and the fill.
+#pragma once
+
+#include <vector>
+
+#include "granutherm/coupling/feed_state.hpp"
+#include "granutherm/dem/system.hpp"
+
+namespace gt::coupling {
+
+/// Axial segments [k length, (k + 1) length) of [0, z_out), the last one cut at z_out.
+struct FeedSegments {
+  double length = 0.0, z_out = 0.0;
+  int count = 0;
+  /// free volume of each segment: the channel (flight subtracted) under the flight, the annulus after it
+  std::vector<double> volume;
+  int of(double z) const;  ///< the segment of axial position z (clamped into the range)
+};
+/// `per_lead` segments per screw lead up to the outlet plane; `channel_area`: the channel's cross-section.
+FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area);
+
+/// The partner class of DEM wall w (hopper walls: any wall not of the screw and barrel).
+Cls class_of_wall(const dem::ScrewWalls& sw, int w);
+
+/// The contacts' dissipation since the last reset by segment and partner; with `estimate` also the seed's
+/// estimator, the barrel stress and the fill (one sample, counted in st.samples).
+void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem::ScrewWalls& sw,
+                     double bore_radius, bool estimate, FeedState& st);
+
+}  // namespace gt::coupling

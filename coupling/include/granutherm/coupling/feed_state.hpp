@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// The feed-section run's scenario state (feed_run.cpp): the outlet log's Departure, the partner classes of
+// the dissipation split, and FeedState, every loop variable that the DEM checkpoint does not hold. The
+// checkpoint writes and reads it (feed_checkpoint.cpp), the insertion, the contact samples and the answers
+// work on it (feed_insertion.cpp, feed_segments.cpp, feed_answers.cpp).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "granutherm/dem/system.hpp"
+
+namespace gt::coupling {
+
+// One granule that left through the outlet.
+struct Departure {
+  long long id;
+  double mass_kg, time_s, x, y, z, entered_s;
+  bool prefilled;
+  double T_K;  // temperature on leaving (heat), NaN without heat
+};
+
+// partner classes of the split: granule, barrel (incl. grooves, hopper rim), root, flight, end plate,
+// hopper
+enum Cls { kGranule, kBarrel, kRoot, kFlight, kEndPlate, kHopper, kNumCls };
+
+// Everything of the scenario that the DEM checkpoint does not hold and that later steps or the answers
+// depend on: the clocks, the feed's ids, the outlet log, the measurement accumulators. A restart
+// restores it with the System and the samplers (docs/restart.md); a member added here must be added to
+// write_state/read_state in feed_checkpoint.cpp (and kFeedVersion bumped).
+struct FeedState {
+  double next_frame = 0.0, next_series = 0.0, next_sample = 0.0, next_insert = 0.0, next_checkpoint = 0.0;
+  long long next_id = 0, prefilled = 0, inserted = 0;
+  std::vector<double> entered;  // by id: insertion time, < 0 for granules of the initial fill
+  std::vector<Departure> departed;
+  long long left_total = 0;
+  bool measuring = false;
+  dem::EnergyLedger at_start;
+  double t_start = 0.0;
+  std::vector<std::array<double, kNumCls>> seg_diss;
+  // estimator classes: 0 barrel, 1 screw (root + flight), 2 granule; sums over samples of P = mean v mean F X
+  std::vector<std::array<double, 3>> seg_est;
+  std::vector<double> seg_stress, seg_fill;
+  long long samples = 0;
+  // torque by stationarity bin, binned for a window ending at binned_until: a run extended on restart
+  // re-bins them (the mass bins come from the outlet log at the end)
+  std::vector<double> bin_torque;
+  std::vector<long long> bin_steps;
+  double binned_until = 0.0;
+  double torque_sum = 0.0, zone_force_sum = 0.0;
+  long long torque_steps = 0;
+  double mass_left_window = 0.0;
+  double particle_steps = 0.0;  // DEM cost
+};
+
+}  // namespace gt::coupling

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// How granules enter the feed-section run: the initial channel fill and the hopper's flood feed
+// (feed_insertion.hpp).
+#include "granutherm/coupling/feed_insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "granutherm/coupling/feed_heat.hpp"
+
+namespace gt::coupling {
+
+constexpr double kPi = std::numbers::pi;
+
+double GranuleSource::next_diameter() {
+  for (;;) {
+    const double x = d_mean + sd * sizes.normal();
+    if (x >= d_min && x <= d_max) return x;
+  }
+}
+
+void fill_channel(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const FillChannel& ch,
+                  GranuleSource& src, FeedState& st, FeedHeat* heat) {
+  const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
+  const double d_mean = src.d_mean, d_max = src.d_max;
+  dem::NormalSampler& places = src.places;
+  const double cell = d_max;
+  const int ncz = static_cast<int>(std::ceil(z_out / cell)) + 1,
+            ncx = static_cast<int>(std::ceil(2 * Rb / cell)) + 1;
+  std::vector<std::vector<int>> grid(static_cast<size_t>(ncz * ncx * ncx));
+  std::vector<dem::Vec3> pos;
+  std::vector<double> rad;
+  auto cell_of = [&](const dem::Vec3& x, int& i, int& j, int& k) {
+    i = std::clamp(static_cast<int>((x.x + Rb) / cell), 0, ncx - 1);
+    j = std::clamp(static_cast<int>((x.y + Rb) / cell), 0, ncx - 1);
+    k = std::clamp(static_cast<int>(x.z / cell), 0, ncz - 1);
+  };
+  double volume = 0.0, target = 0.0;
+  target = 0.45 * ch.area * z_out;
+  const double vg = kPi / 6.0 * d_mean * d_mean * d_mean;
+  const long long tries = static_cast<long long>(100.0 * target / vg);
+  dem::WallContacts wc;
+  double r = 0.5 * src.next_diameter();
+  for (long long a = 0; a < tries && volume < target; ++a) {
+    const double rho = std::sqrt(Rs * Rs + (Rb * Rb - Rs * Rs) * places.uniform());
+    const double th = 2 * kPi * places.uniform();
+    const dem::Vec3 x{rho * std::cos(th), rho * std::sin(th), r + (z_out - 2 * r) * places.uniform()};
+    if (rho + r > Rb - 0.01 * d_max || rho - r < Rs + 0.01 * d_max) continue;
+    int ci, cj, ck;
+    cell_of(x, ci, cj, ck);
+    bool free = true;
+    for (int dk = -1; dk <= 1 && free; ++dk)
+      for (int dj = -1; dj <= 1 && free; ++dj)
+        for (int di = -1; di <= 1 && free; ++di) {
+          const int ii = ci + di, jj = cj + dj, kk = ck + dk;
+          if (ii < 0 || jj < 0 || kk < 0 || ii >= ncx || jj >= ncx || kk >= ncz) continue;
+          for (int q : grid[static_cast<size_t>((kk * ncx + jj) * ncx + ii)]) {
+            const dem::Vec3 d = x - pos[q];
+            const double rs = r + rad[q] + 0.01 * d_max;
+            if (dot(d, d) < rs * rs) {
+              free = false;
+              break;
+            }
+          }
+        }
+    if (!free) continue;
+    wc.clear();
+    geo.query({x.x, x.y, x.z}, r, 0.0, wc, 0.02 * d_max);
+    if (wc.size > 0) continue;  // too close to the flight or the end plate
+    grid[static_cast<size_t>((ck * ncx + cj) * ncx + ci)].push_back(static_cast<int>(pos.size()));
+    pos.push_back(x), rad.push_back(r);
+    volume += 4.0 / 3.0 * kPi * r * r * r;
+    const int i = sys.add_particle(st.next_id++, src.material, r, x);
+    if (heat) heat->add_granule(st.next_id - 1, sys.particles().mass[i], false);
+    st.entered.push_back(-1.0);
+    r = 0.5 * src.next_diameter();
+  }
+}
+
+HopperLayer hopper_layer(double bore_radius, double fill_level, double half_width, double length,
+                         double d_max) {
+  const double hopper_area = 2.0 * half_width * length;
+  return {.half_width = half_width,
+          .length = length,
+          .y = bore_radius + fill_level - 0.5 * d_max,
+          .attempts = std::max(8, static_cast<int>(4.0 * hopper_area / (d_max * d_max)))};
+}
+
+void flood_feed(dem::System& sys, const HopperLayer& layer, GranuleSource& src, FeedState& st,
+                FeedHeat* heat) {
+  const double half_w = layer.half_width, L_open = layer.length, y_insert = layer.y;
+  const double d_max = src.d_max;
+  if (2.0 * half_w < d_max * 1.05 || L_open < d_max * 1.05) return;
+  const auto& p = sys.particles();
+  std::vector<dem::Vec3> near;  // granules high enough to touch the insertion layer
+  std::vector<double> near_r;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.x[i].y > y_insert - 1.5 * d_max) near.push_back(p.x[i]), near_r.push_back(p.radius[i]);
+  for (int a = 0; a < layer.attempts; ++a) {
+    const double r = 0.5 * src.next_diameter();
+    const double x = -half_w + r + (2.0 * (half_w - r)) * src.places.uniform();
+    const double z = r + (L_open - 2.0 * r) * src.places.uniform();
+    const dem::Vec3 at{x, y_insert, z};
+    bool free = true;
+    for (size_t k = 0; k < near.size() && free; ++k) {
+      const dem::Vec3 d = at - near[k];
+      const double rs = r + near_r[k] + 0.01 * d_max;
+      free = dot(d, d) >= rs * rs;
+    }
+    if (!free) continue;
+    const int i = sys.add_particle(st.next_id++, src.material, r, at);
+    if (heat) heat->add_granule(st.next_id - 1, sys.particles().mass[i], true);
+    st.entered.push_back(sys.time());
+    near.push_back(at), near_r.push_back(r);
+    ++st.inserted;
+  }
+}
+
+}  // namespace gt::coupling

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// The feed-section run's contact samples by axial segment and partner (feed_segments.hpp).
+#include "granutherm/coupling/feed_segments.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace gt::coupling {
+
+constexpr double kPi = std::numbers::pi;
+
+int FeedSegments::of(double z) const {
+  return std::clamp(static_cast<int>(std::floor(z / length)), 0, count - 1);
+}
+
+FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area) {
+  FeedSegments s;
+  s.length = lead / per_lead;
+  s.z_out = z_out;
+  s.count = static_cast<int>(std::ceil(z_out / s.length - 1e-9));
+  s.volume.assign(static_cast<size_t>(s.count), 0.0);
+  for (int k = 0; k < s.count; ++k)
+    s.volume[k] = channel_area * (std::min((k + 1) * s.length, z_out) - k * s.length);
+  return s;
+}
+
+Cls class_of_wall(const dem::ScrewWalls& sw, int w) {
+  if (w == sw.barrel) return kBarrel;
+  if (w == sw.screw_root) return kRoot;
+  if (w == sw.screw_flight) return kFlight;
+  if (w == sw.end_plate) return kEndPlate;
+  return kHopper;
+}
+
+void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem::ScrewWalls& sw,
+                     double bore_radius, bool estimate, FeedState& st) {
+  const double Rb = bore_radius, seg_len = seg.length, z_out = seg.z_out;
+  const int nseg = seg.count;
+  const long long next_id = st.next_id;
+  const auto& p = sys.particles();
+  std::vector<int> index_of(static_cast<size_t>(next_id), -1);
+  for (size_t i = 0; i < p.size(); ++i) index_of[p.id[i]] = static_cast<int>(i);
+  std::vector<std::array<double, 3>> sv(static_cast<size_t>(nseg), std::array<double, 3>{}),
+      sf(static_cast<size_t>(nseg), std::array<double, 3>{});
+  std::vector<std::array<long long, 3>> nx(static_cast<size_t>(nseg), std::array<long long, 3>{});
+  for (const dem::ContactRecord& r : sys.contacts()) {
+    // where: the contact point; for a contact that ended (no point kept) its granule's position
+    double z;
+    if (r.a >= 0 && !r.ended) {
+      z = r.point.z;
+    } else {
+      const int i = r.id_a >= 0 && r.id_a < next_id ? index_of[r.id_a] : -1;
+      z = i >= 0 ? p.x[i].z : z_out;
+    }
+    const int k = seg.of(z);
+    const int cls = r.wall < 0 ? kGranule : class_of_wall(sw, r.wall);
+    st.seg_diss[k][cls] += r.dissipated;
+    if (!estimate || r.ended || r.overlap <= 0.0) continue;
+    const int e = cls == kGranule ? 2 : cls == kBarrel ? 0 : (cls == kRoot || cls == kFlight) ? 1 : -1;
+    if (e >= 0) sv[k][e] += r.sliding_speed, sf[k][e] += r.tangential_force, ++nx[k][e];
+    if (cls == kBarrel) st.seg_stress[k] += std::max(r.normal_force, 0.0) / (2.0 * kPi * Rb * seg_len);
+  }
+  if (!estimate) return;
+  for (int k = 0; k < nseg; ++k)
+    for (int e = 0; e < 3; ++e)
+      if (nx[k][e] > 0) st.seg_est[k][e] += sv[k][e] * sf[k][e] / static_cast<double>(nx[k][e]);
+  for (size_t i = 0; i < p.size(); ++i)
+    if (std::hypot(p.x[i].x, p.x[i].y) < Rb && p.x[i].z < z_out)
+      st.seg_fill[seg.of(p.x[i].z)] +=
+          4.0 / 3.0 * kPi * std::pow(p.radius[i], 3) / seg.volume[seg.of(p.x[i].z)];
+  ++st.samples;
+}
+
+}  // namespace gt::coupling
