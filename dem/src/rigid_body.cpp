@@ -46,6 +46,24 @@ int RigidBodies::add(long long first_id, const BodyShape& shape, Vec3 x, Quat q,
   return size() - 1;
 }
 
+void RigidBodies::remove(const std::vector<uint8_t>& gone, std::vector<int>& new_index) {
+  if (gone.size() != mass_.size()) throw std::logic_error("RigidBodies::remove: one flag per body");
+  new_index.assign(gone.size(), -1);
+  int nb = 0, ns = 0;
+  for (int b = 0; b < size(); ++b) {
+    if (gone[b]) continue;
+    new_index[b] = nb;
+    first_id_[nb] = first_id_[b], mass_[nb] = mass_[b], I_[nb] = I_[b], x_[nb] = x_[b], v_[nb] = v_[b];
+    wb_[nb] = wb_[b], F_[nb] = F_[b], T_[nb] = T_[b], q_[nb] = q_[b];
+    for (int k = start_[b]; k < start_[b + 1]; ++k, ++ns) offset_[ns] = offset_[k], index_[ns] = index_[k];
+    start_[++nb] = ns;  // start_[b + 1] >= ns: not read again once overwritten
+  }
+  const auto n = static_cast<size_t>(nb);
+  first_id_.resize(n), mass_.resize(n), I_.resize(n), x_.resize(n), v_.resize(n), wb_.resize(n);
+  F_.resize(n), T_.resize(n), q_.resize(n), start_.resize(n + 1);
+  offset_.resize(static_cast<size_t>(ns)), index_.resize(static_cast<size_t>(ns));
+}
+
 Vec3 RigidBodies::angular_momentum_world(int b) const {
   const Vec3 L{I_[b].x * wb_[b].x, I_[b].y * wb_[b].y, I_[b].z * wb_[b].z};
   return rotate(q_[b], L);

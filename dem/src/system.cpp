@@ -139,6 +139,13 @@ inline double plane_distance(const Wall& W, const Vec3& x) {
   return d;
 }
 
+// Arguments of a sphere to add (add_particle, the spheres of add_body).
+void check_sphere(const char* what, long long id, int material, int nmat, double radius) {
+  if (id < 0) throw std::invalid_argument(std::string(what) + ": ids must be >= 0");
+  if (material < 0 || material >= nmat) throw std::invalid_argument(std::string(what) + ": unknown material");
+  if (!(radius > 0)) throw std::invalid_argument(std::string(what) + ": radius must be > 0");
+}
+
 constexpr int kParallelMin = 2000;  // below this many particles, loops run serially (fork/join costs more)
 
 template <class T>
@@ -313,12 +320,8 @@ double System::screw_angle() const {
   return screw_ ? screw_->omega() * time_ : 0.0;
 }
 
-int System::add_particle(long long id, int material, double radius, Vec3 x, Vec3 v, Vec3 omega) {
-  if (id < 0) throw std::invalid_argument("add_particle: id must be >= 0");
-  if (material < 0 || material >= mats_.size()) throw std::invalid_argument("add_particle: unknown material");
-  if (!(radius > 0)) throw std::invalid_argument("add_particle: radius must be > 0");
-  const double m = mats_[material].density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
-  const double I = 0.4 * m * radius * radius;
+int System::append_sphere(long long id, int material, double radius, Vec3 x, Vec3 v, Vec3 omega, double m,
+                          double I) {
   p_.id.push_back(id);
   p_.material.push_back(material);
   p_.radius.push_back(radius);
@@ -335,23 +338,42 @@ int System::add_particle(long long id, int material, double radius, Vec3 x, Vec3
   p_.zone_force.push_back(0.0);
   x0_.push_back(x);
   need_rebuild_ = true;
+  return static_cast<int>(p_.size()) - 1;
+}
+
+int System::add_particle(long long id, int material, double radius, Vec3 x, Vec3 v, Vec3 omega) {
+  check_sphere("add_particle", id, material, mats_.size(), radius);
+  const double m = mats_[material].density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  const double I = 0.4 * m * radius * radius;
+  const int i = append_sphere(id, material, radius, x, v, omega, m, I);
   if (ledger_started_)  // inserted into a running system: its energy enters from outside
     ledger_.carried_in += 0.5 * m * dot(v, v) + 0.5 * I * dot(omega, omega) - m * dot(cfg_.gravity, x);
-  return static_cast<int>(p_.size()) - 1;
+  return i;
 }
 
 int System::add_body(long long first_id, int material, const BodyShape& shape, Vec3 x, Quat q, Vec3 v,
                      Vec3 omega) {
-  if (ledger_started_) throw std::logic_error("add_body: add bodies before the first step");
+  for (size_t k = 0; k < shape.radius.size(); ++k)
+    check_sphere("add_body", first_id + static_cast<long long>(k), material, mats_.size(), shape.radius[k]);
   const int b = bodies_.add(first_id, shape, x, q, v, omega);
   const double imin = std::min({shape.inertia.x, shape.inertia.y, shape.inertia.z});
   for (size_t k = 0; k < shape.offset.size(); ++k) {
     const Vec3 r = rotate(bodies_.orientation(b), shape.offset[k]);
-    const int i = add_particle(first_id + static_cast<long long>(k), material, shape.radius[k], x + r,
-                               v + cross(omega, r), omega);
-    p_.mass[i] = shape.mass, p_.inv_mass[i] = 1.0 / shape.mass;
-    p_.inertia[i] = imin, p_.inv_inertia[i] = 1.0 / imin;
+    const int i = append_sphere(first_id + static_cast<long long>(k), material, shape.radius[k], x + r,
+                                v + cross(omega, r), omega, shape.mass, imin);
     p_.body[i] = b;
+    // valid until the next rebuild (indices change only there), so the next step's kick_drift can place
+    // the spheres of a body added between steps
+    bodies_.index_[static_cast<size_t>(bodies_.start_[b]) + k] = i;
+  }
+  // the force of the first half kick: gravity alone (the caller inserts it free of contacts), as a free
+  // flight from an earlier step would have it; the setup pass of the first step overwrites it
+  bodies_.F_[b] = shape.mass * cfg_.gravity;
+  if (ledger_started_) {  // inserted into a running system: its energy enters from outside
+    const Vec3 I = shape.inertia, wb = bodies_.omega_body(b);
+    ledger_.carried_in += 0.5 * shape.mass * dot(v, v) +
+                          0.5 * (I.x * wb.x * wb.x + I.y * wb.y * wb.y + I.z * wb.z * wb.z) -
+                          shape.mass * dot(cfg_.gravity, x);
   }
   return b;
 }
@@ -362,30 +384,72 @@ void System::remove_particle(long long id) {
   throw std::invalid_argument("remove_particle: no sphere with id " + std::to_string(id));
 }
 
+bool System::removal_pending(long long id) const {
+  return std::find(pending_removal_.begin(), pending_removal_.end(), id) != pending_removal_.end();
+}
+
+double System::detach_contacts(int i) {
+  // the pair slots and forces are those of the last force pass (indices change only at rebuilds)
+  const bool listed = static_cast<size_t>(i) + 1 < csr_start_.size();  // else added since the last step
+  if (!listed) return 0.0;
+  double e = 0.0;
+  for (int k = csr_start_[i]; k < csr_start_[i + 1]; ++k) {
+    const int sl = csr_entry_[k] >> 1;
+    const bool i_is_b = (csr_entry_[k] & 1) != 0;
+    const int other = i_is_b ? pa_[sl] : pb_[sl];
+    if (!ptouch_[sl] || removal_pending(p_.id[other])) continue;  // a pair of two leaving: booked once
+    e += puel_[sl];
+    // the partner's force and torque of the last step lose this contact, so that its next half kick is
+    // that of the system without the leaving granule (as pass 2 sums it: a gets +F, Ta; b gets -F, Tb)
+    const Vec3 f = i_is_b ? pF_[sl] : -pF_[sl];
+    const Vec3 t = i_is_b ? pTa_[sl] : pTb_[sl];
+    p_.force[other] -= f;
+    p_.torque[other] -= t;
+    const int bo = p_.body[other];
+    if (bo >= 0) {
+      const int k0 = bodies_.start_[bo] + static_cast<int>(p_.id[other] - bodies_.first_id_[bo]);
+      const Vec3 r = rotate(bodies_.q_[bo], bodies_.offset_[k0]);
+      bodies_.F_[bo] -= f;
+      bodies_.T_[bo] -= cross(r, f) + t;
+    }
+  }
+  for (int k = wstart_[i]; k < wstart_[i + 1]; ++k)
+    if (wtouch_[k]) e += wuel_[k];
+  return e;
+}
+
 void System::remove_particle_at(int i) {
   if (i < 0 || i >= static_cast<int>(p_.size())) throw std::invalid_argument("remove_particle_at: bad index");
   if (p_.body[i] >= 0)
-    throw std::invalid_argument("remove_particle: spheres of rigid bodies cannot be removed");
+    throw std::invalid_argument("remove_particle: spheres of rigid bodies cannot be removed (remove_body)");
   const long long id = p_.id[i];
-  if (std::find(pending_removal_.begin(), pending_removal_.end(), id) != pending_removal_.end()) return;
+  if (removal_pending(id)) return;
   if (ledger_started_) {
-    // its energy as of the last step, and the elastic energy of its contacts (a pair shared with a sphere
-    // removed before it was counted there)
-    double e = 0.5 * p_.mass[i] * dot(p_.v[i], p_.v[i]) +
-               0.5 * p_.inertia[i] * dot(p_.omega[i], p_.omega[i]) - p_.mass[i] * dot(cfg_.gravity, p_.x[i]);
-    const bool listed = static_cast<size_t>(i) + 1 < csr_start_.size();  // else added since the last step
-    for (int k = listed ? csr_start_[i] : 0; listed && k < csr_start_[i + 1]; ++k) {
-      const int sl = csr_entry_[k] >> 1;
-      const int other = (csr_entry_[k] & 1) ? pa_[sl] : pb_[sl];
-      const bool gone =
-          std::find(pending_removal_.begin(), pending_removal_.end(), p_.id[other]) != pending_removal_.end();
-      if (ptouch_[sl] && !gone) e += puel_[sl];
-    }
-    for (int k = listed ? wstart_[i] : 0; listed && k < wstart_[i + 1]; ++k)
-      if (wtouch_[k]) e += wuel_[k];
-    ledger_.carried_out += e;
+    // its energy as of the last step, and the elastic energy of its contacts
+    const double e = 0.5 * p_.mass[i] * dot(p_.v[i], p_.v[i]) +
+                     0.5 * p_.inertia[i] * dot(p_.omega[i], p_.omega[i]) -
+                     p_.mass[i] * dot(cfg_.gravity, p_.x[i]);
+    ledger_.carried_out += e + detach_contacts(i);
   }
   pending_removal_.push_back(id);
+  need_rebuild_ = true;
+}
+
+void System::remove_body(int b) {
+  if (b < 0 || b >= bodies_.size()) throw std::invalid_argument("remove_body: bad body index");
+  const int k0 = bodies_.start_[b], k1 = bodies_.start_[b + 1];
+  if (removal_pending(bodies_.first_id_[b])) return;
+  if (ledger_started_) {
+    // its energy as of the last step (as RigidBodies::finish sums it), and the elastic energy of the
+    // contacts of its spheres
+    const Vec3 I = bodies_.I_[b], wb = bodies_.wb_[b], v = bodies_.v_[b];
+    double e = 0.5 * bodies_.mass_[b] * dot(v, v) +
+               0.5 * (I.x * wb.x * wb.x + I.y * wb.y * wb.y + I.z * wb.z * wb.z) -
+               bodies_.mass_[b] * dot(cfg_.gravity, bodies_.x_[b]);
+    for (int k = k0; k < k1; ++k) e += detach_contacts(bodies_.index_[k]);
+    ledger_.carried_out += e;
+  }
+  for (int k = k0; k < k1; ++k) pending_removal_.push_back(bodies_.first_id_[b] + (k - k0));
   need_rebuild_ = true;
 }
 
@@ -434,11 +498,23 @@ void System::rebuild() {
     for (size_t i = 0; i < p_.size(); ++i)
       if (!std::binary_search(pending_removal_.begin(), pending_removal_.end(), p_.id[i]))
         keep.push_back(static_cast<int>(i));
+    // bodies leave whole (remove_body queues all their spheres): drop them, renumber the rest
+    std::vector<uint8_t> body_gone(static_cast<size_t>(bodies_.size()), 0);
+    bool bodies_leave = false;
+    for (int b = 0; b < bodies_.size(); ++b)
+      if (std::binary_search(pending_removal_.begin(), pending_removal_.end(), bodies_.first_sphere_id(b)))
+        body_gone[b] = 1, bodies_leave = true;
     pending_removal_.clear();
     auto apply = [&](auto& v) { permute(v, keep); };
     apply(p_.id), apply(p_.material), apply(p_.radius), apply(p_.mass), apply(p_.inv_mass);
     apply(p_.inertia), apply(p_.inv_inertia), apply(p_.x), apply(p_.v), apply(p_.omega);
     apply(p_.force), apply(p_.torque), apply(p_.body), apply(p_.zone_force);
+    if (bodies_leave) {
+      std::vector<int> new_body;
+      bodies_.remove(body_gone, new_body);
+      for (int& b : p_.body)
+        if (b >= 0) b = new_body[b];
+    }
   }
   const int n = static_cast<int>(p_.size());
 

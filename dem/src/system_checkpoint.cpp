@@ -22,6 +22,7 @@
 //   END   u64 checksum
 // Restoring reads into a copy of *this, checks the checksum and the structure (sizes, indices in range),
 // and only then replaces *this.
+#include <algorithm>
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -455,6 +456,16 @@ void System::restore_checkpoint(std::istream& in) {
       const int s = B.index_[k];
       if (s < -1 || s >= ni || (s >= 0 && P.body[s] != static_cast<int>(b)) || (s < 0 && t.ledger_started_))
         bad("bodies.index");
+    }
+  }
+  {  // remove_body queues all spheres of a body, remove_particle none of one
+    std::vector<long long> pend = t.pending_removal_;
+    std::sort(pend.begin(), pend.end());
+    for (size_t b = 0; b < nb; ++b) {
+      int queued = 0;
+      for (int k = B.start_[b]; k < B.start_[b + 1]; ++k)
+        queued += std::binary_search(pend.begin(), pend.end(), B.first_id_[b] + (k - B.start_[b]));
+      if (queued != 0 && queued != B.start_[b + 1] - B.start_[b]) bad("body partly pending removal");
     }
   }
   for (size_t s = 0; s < ns; ++s)

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "granutherm/dem/vec3.hpp"
@@ -80,6 +81,9 @@ class RigidBodies {
 
   /// Registers a body whose spheres have ids first_id .. first_id + n - 1 (added by the System).
   int add(long long first_id, const BodyShape& shape, Vec3 x, Quat q, Vec3 v, Vec3 omega_world);
+  /// Drops the bodies b with gone[b] != 0 and compacts the arrays (later bodies move down, in order);
+  /// new_index[b] is b's new index, -1 for a dropped one. The System applies it at a neighbor rebuild.
+  void remove(const std::vector<uint8_t>& gone, std::vector<int>& new_index);
 
   /// First half kick, drift, free rotation; sets the body spheres' x, v (mid-step), omega.
   void kick_drift(Particles& p, double dt, const double* periodic_length);
@@ -89,7 +93,7 @@ class RigidBodies {
   /// Maps sphere ids to current indices (after every neighbor rebuild).
   void reindex(const Particles& p);
 
-  // State (body order = order of add()).
+  // State (body order = order of add(); remove() closes the gaps).
   Vec3 position(int b) const { return x_[b]; }
   Vec3 velocity(int b) const { return v_[b]; }
   Quat orientation(int b) const { return q_[b]; }

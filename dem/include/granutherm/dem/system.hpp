@@ -97,8 +97,9 @@ struct Particles {
   std::vector<int> material;
   std::vector<double> radius, mass, inv_mass, inertia, inv_inertia;
   std::vector<Vec3> x, v, omega, force, torque;
-  /// Rigid body of the sphere (index into System::bodies()), -1 for a free sphere. Body spheres carry the
-  /// body's mass (contact damping) and 1/I_min (rolling limiter); force/torque hold their contacts only.
+  /// Rigid body of the sphere (index into System::bodies(), renumbered when bodies are removed), -1 for a
+  /// free sphere. Body spheres carry the body's mass (contact damping) and 1/I_min (rolling limiter);
+  /// force/torque hold their contacts only.
   std::vector<int> body;
   /// Axial force of the outlet zone on the sphere in the last step (System::set_outlet_zone) [N].
   std::vector<double> zone_force;
@@ -229,17 +230,30 @@ class System {
   int add_particle(long long id, int material, double radius, Vec3 x, Vec3 v = {}, Vec3 omega = {});
   /// Adds a rigid multi-sphere body (rigid_body.hpp); its spheres get ids first_id .. first_id + n - 1.
   /// `shape` is in the principal frame; q turns it into the world; omega is the world angular velocity.
-  /// Returns the body index. Contacts between spheres of one body are never formed.
+  /// Returns the body index. Contacts between spheres of one body are never formed. Before the first step or
+  /// between two steps: after the first step the caller places it free of contacts (no overlap with spheres
+  /// or walls; nothing is checked), its kinetic (1/2 m v^2 + 1/2 omega_b . I omega_b) and potential
+  /// (-m g . x) energy is added to ledger().carried_in, and its first half kick is that of gravity alone.
   int add_body(long long first_id, int material, const BodyShape& shape, Vec3 x, Quat q = {}, Vec3 v = {},
                Vec3 omega = {});
   const RigidBodies& bodies() const { return bodies_; }
-  /// Removes a free sphere (not a body sphere); the arrays are compacted at the next (forced) neighbor
-  /// rebuild. After the first step the energy it takes along (kinetic, rotational, potential and the
-  /// elastic energy of its contacts, as of the last step) is added to ledger().carried_out; likewise
-  /// add_particle() after the first step adds the new sphere's energy to ledger().carried_in.
+  /// Removes a free sphere (not a body sphere: remove_body); the arrays are compacted at the next (forced)
+  /// neighbor rebuild. After the first step the energy it takes along (kinetic, rotational, potential and
+  /// the elastic energy of its touching contacts, as of the last step; a pair of two spheres leaving in the
+  /// same batch counts once) is added to ledger().carried_out, and its partners' forces of the last step
+  /// lose its contacts (their next half kick is that of the system without it); likewise add_particle()
+  /// after the first step adds the new sphere's energy to ledger().carried_in.
   void remove_particle(long long id);
   /// Removes the free sphere at current index i (see remove_particle).
   void remove_particle_at(int i);
+  /// Removes rigid body b (current index) with all its spheres, by the rules of remove_particle: applied at
+  /// the next step's (forced) rebuild; after the first step its kinetic, rotational and potential energy
+  /// and the elastic energy of its spheres' touching contacts (with spheres not leaving in the same batch,
+  /// and walls) go to ledger().carried_out. When it is applied, the bodies after b move down by one (body
+  /// order is kept) and Particles::body is renumbered: body indices held across a step() that applies a
+  /// removal are stale; first_sphere_id(b) is the stable key. Until then bodies() still lists b (and it
+  /// still moves in that step's first half); a second call for b does nothing.
+  void remove_body(int b);
   void set_outlet_zone(const OutletZone& z) { zone_ = z; }
   const OutletZone& outlet_zone() const { return zone_; }
   /// Number of spheres in the outlet zone in the last step.
@@ -310,6 +324,13 @@ class System {
   };
   void rebuild();
   void compute_forces();
+  // appends a sphere (no checks, no ledger), returns its index
+  int append_sphere(long long id, int material, double radius, Vec3 x, Vec3 v, Vec3 omega, double m,
+                    double I);
+  bool removal_pending(long long id) const;
+  // elastic energy of sphere i's touching contacts (pairs with a partner not leaving, walls) as of the last
+  // step; takes the pair contacts out of the partners' last forces (and their bodies')
+  double detach_contacts(int i);
   template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
   void compute_forces_t();
   Vec3 shift_vector(uint8_t code) const { return shifts_[code]; }
