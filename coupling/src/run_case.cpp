@@ -114,6 +114,14 @@ void print_answers(const io::Json& s) {
     fmt::print("  specific drive power      {:.4g} J/g\n", s.at("specific_drive_power_J_per_g").as_double());
     fmt::print("  outlet zone               mean force {:.4g} N of the set {:.4g} N (p x channel area)\n",
                f.at("outlet_zone_force_mean_N").as_double(), f.at("outlet_zone_force_set_N").as_double());
+    if (f.contains("large_overlaps") && f.at("large_overlaps").at("contact_steps").as_int() > 0) {
+      const auto& lo = f.at("large_overlaps");
+      fmt::print(
+          "  large overlaps            {} contact-steps beyond {:.0f} % of the radius, at most {:.1f} % (the "
+          "contact law's small-strain basis is far exceeded there)\n",
+          lo.at("contact_steps").as_int(), 100.0 * lo.at("above_fraction_of_radius").as_double(),
+          100.0 * lo.at("max_fraction_of_radius").as_double());
+    }
     const auto& e = s.at("power_estimator_W");
     fmt::print("  seed estimator P_i        barrel {:.4g} W, screw {:.4g} W, granule {:.4g} W\n",
                e.at("barrel").as_double(), e.at("screw").as_double(), e.at("granule").as_double());

@@ -177,6 +177,12 @@ struct Failure {
   double value = 0.0;
 };
 
+// Large overlaps that did not stop the run (System::overlap_stats): per thread, reduced after the pass.
+struct LargeOverlaps {
+  double max_fraction = 0.0;
+  long long contact_steps = 0;
+};
+
 }  // namespace
 
 double EnergyLedger::total_dissipated() const {
@@ -828,6 +834,8 @@ void System::compute_forces_t() {
   const int nt = omp_get_max_threads();
   std::vector<double> acc(static_cast<size_t>(nt * L.stride()), 0.0);
   std::vector<Failure> failures(static_cast<size_t>(nt));
+  std::vector<LargeOverlaps> large(static_cast<size_t>(nt));
+  const double warn = kLargeOverlapFraction;
   const double dt = cfg_.dt;
   const double half = setup ? 0.0 : 0.5 * dt;  // setup: forces of the initial state, no kick, no history
   const double tdt = setup ? 0.0 : dt;         // history increment time
@@ -909,6 +917,7 @@ void System::compute_forces_t() {
     const int t = omp_get_thread_num(), T = omp_get_num_threads();
     double* __restrict A = acc.data() + static_cast<size_t>(t) * L.stride();
     Failure& fl = failures[t];
+    LargeOverlaps& lo = large[t];
     ContactState st;
     WallContacts wc;
     // ---- pass 1a: granule-granule slots
@@ -946,7 +955,11 @@ void System::compute_forces_t() {
       const double r = std::sqrt(r2);
       const Vec3 en = (1.0 / r) * d;
       const double delta = rs - r;
-      if (delta > ovl * std::min(R[a], R[b]) && fl.kind == 0) fl = {1, a, b, delta};
+      if (delta > warn * std::min(R[a], R[b])) {  // rare: the branch costs nothing in the common case
+        const double rmin = std::min(R[a], R[b]);
+        lo.max_fraction = std::max(lo.max_fraction, delta / rmin), ++lo.contact_steps;
+        if (delta > ovl * rmin && fl.kind == 0) fl = {1, a, b, delta};
+      }
       const PairConst& pc = PC[MAT[a] * nm + MAT[b]];
       st.shear = lpshear_[s];
       if constexpr (RM == RollingModel::epsd) st.roll = lproll_[s];
@@ -1072,7 +1085,10 @@ void System::compute_forces_t() {
         wdmax_[s] = 0.0, wun_[s] = 0.0, wuel_[s] = 0.0, wdelta_[s] = 0.0;
         continue;
       }
-      if (delta > ovl * R[p] && fl.kind == 0) fl = {2, p, w, delta};
+      if (delta > warn * R[p]) {
+        lo.max_fraction = std::max(lo.max_fraction, delta / R[p]), ++lo.contact_steps;
+        if (delta > ovl * R[p] && fl.kind == 0) fl = {2, p, w, delta};
+      }
       const PairConst& pc = PC[MAT[p] * nm + WL.material];
       ContactIn in;
       in.en = en, in.delta = delta;
@@ -1163,6 +1179,11 @@ void System::compute_forces_t() {
     }
   }
 
+  if (!setup)
+    for (const LargeOverlaps& l : large) {
+      large_overlap_max_ = std::max(large_overlap_max_, l.max_fraction);
+      large_overlap_steps_ += l.contact_steps;
+    }
   // failures: first thread in order (deterministic for a given thread count)
   for (const Failure& f : failures) {
     if (f.kind == 0) continue;

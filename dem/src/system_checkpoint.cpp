@@ -37,7 +37,7 @@ namespace gt::dem {
 namespace {
 
 constexpr char kMagic[9] = "GTDEMSYS";
-constexpr uint32_t kVersion = 3;     // 2: wall-slot overlaps (ContactSlots); 3: zone mass
+constexpr uint32_t kVersion = 4;     // 2: wall-slot overlaps (ContactSlots); 3: zone mass; 4: large overlaps
 constexpr uint8_t kNoSurface = 255;  // as in system.cpp
 constexpr int kShiftCodes = 27;
 constexpr int kSurfaces = 16;
@@ -51,7 +51,7 @@ constexpr int kSurfaces = 16;
                 "a member of " #T                                                           \
                 " was added or removed: add it to the checkpoint (system_checkpoint.cpp), " \
                 "bump kVersion, then update this size")
-GT_CKPT_SIZE(System, 2720);
+GT_CKPT_SIZE(System, 2736);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 192);
@@ -252,6 +252,7 @@ void System::save_checkpoint(std::ostream& out) const {
 
   w.tag("SCRW");
   w.pod(screw_phi_at_rebuild_), w.pod(static_cast<int64_t>(screw_missed_));
+  w.pod(large_overlap_max_), w.pod(static_cast<int64_t>(large_overlap_steps_));
 
   w.tag("ZONE");
   w.pod(zone_.z_begin), w.pod(zone_.z_end), w.pod(zone_.force_z), w.pod(zone_.mass_full);
@@ -414,6 +415,8 @@ void System::restore_checkpoint(std::istream& in) {
   r.tag("SCRW");
   t.screw_phi_at_rebuild_ = r.pod<double>("screw_phi_at_rebuild");
   t.screw_missed_ = r.pod<int64_t>("screw_missed");
+  t.large_overlap_max_ = r.pod<double>("large_overlap_max");
+  t.large_overlap_steps_ = r.pod<int64_t>("large_overlap_steps");
 
   r.tag("ZONE");
   t.zone_.z_begin = r.pod<double>("zone.z_begin"), t.zone_.z_end = r.pod<double>("zone.z_end");

@@ -350,3 +350,28 @@ TEST(Particles, RemoveAndAddKeepHistoryOfOthers) {
   EXPECT_EQ(s.particles().size(), n);
   EXPECT_NEAR(-dot(s.wall_force(1), s.wall(1).normal) / 7056.0, 1.0, 0.1);
 }
+
+// Overlaps beyond 30 % of the radius that stay below the guard are counted, not hidden: two spheres
+// pressed 35 % into each other, one wall contact at 40 %.
+TEST(LargeOverlaps, AreCountedBelowTheGuard) {
+  auto mats = gt::dem::testing::two_materials(0.5, 0.0, 0.0);
+  gt::dem::SystemConfig cfg = gt::dem::testing::open_config(1e-7, {-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});
+  cfg.max_overlap_fraction = 0.5;
+  gt::dem::System sys(cfg, mats);
+  const double r = 0.002;
+  sys.add_particle(0, 0, r, {0, 0, 0});
+  sys.add_particle(1, 0, r, {2 * r - 0.35 * r, 0, 0});
+  sys.add_wall(gt::dem::Wall::plane({0, 0.004, 0}, {0, -1, 0}, 1, "lid"));
+  sys.add_particle(2, 0, r, {0, 0.004 - r + 0.4 * r, 0.005});
+  EXPECT_EQ(sys.large_overlaps().contact_steps, 0);
+  sys.step();
+  const auto lo = sys.large_overlaps();
+  EXPECT_EQ(lo.contact_steps, 2);
+  EXPECT_NEAR(lo.max_fraction, 0.4, 1e-3);
+  // and a run past the guard still stops
+  cfg.max_overlap_fraction = 0.3;
+  gt::dem::System stop(cfg, mats);
+  stop.add_particle(0, 0, r, {0, 0, 0});
+  stop.add_particle(1, 0, r, {2 * r - 0.35 * r, 0, 0});
+  EXPECT_THROW(stop.step(), gt::SimulationError);
+}

@@ -226,6 +226,14 @@ class System {
   /// Screw/barrel contacts found in pass 1b without a slot from the last rebuild (the contact was skipped
   /// for that step and a rebuild forced). Expected 0; see dem/README.md.
   long long screw_missed_contacts() const { return screw_missed_; }
+  /// Overlaps beyond kLargeOverlapFraction of the smaller radius that did not stop the run (they stop it
+  /// beyond max_overlap_fraction): the largest fraction seen and the number of contact-steps above it.
+  static constexpr double kLargeOverlapFraction = 0.3;
+  struct OverlapStats {
+    double max_fraction = 0.0;
+    long long contact_steps = 0;
+  };
+  OverlapStats large_overlaps() const { return {large_overlap_max_, large_overlap_steps_}; }
   /// Adds a sphere (mass from the material density). Returns its current index. Ids must be >= 0, unique.
   int add_particle(long long id, int material, double radius, Vec3 x, Vec3 v = {}, Vec3 omega = {});
   /// Adds a rigid multi-sphere body (rigid_body.hpp); its spheres get ids first_id .. first_id + n - 1.
@@ -375,6 +383,8 @@ class System {
   std::array<int, 16> screw_wall_of_surface_{};
   double screw_phi_at_rebuild_ = 0.0;
   long long screw_missed_ = 0;
+  double large_overlap_max_ = 0.0;  // see large_overlaps()
+  long long large_overlap_steps_ = 0;
 
   OutletZone zone_;
   long long zone_count_ = 0;
