@@ -7,7 +7,7 @@ The case (validation/bridge/case.yaml) is the quickstart's machine with a shorte
 run 9 s with the barrel's heat capacity scaled by 1e-3 (in both runs: the steady state does not depend on
 it), so that the fully coupled DEM run itself reaches the thermal steady state: its measurement window
 (6-9 s) gives the fully coupled answers (granule outlet temperature of the granules that left, thermocouple
-readings at the end, bore heat flow); the bridge, started from that window, gives the bridged ones.
+readings averaged over the window, bore heat flow); the bridge, started from that window, gives the bridged ones.
 Criterion (issue 7): the bridged temperature rises within 2 % of the fully coupled ones - the granule outlet
 temperature rise and the thermocouple rises. The fully coupled run must itself be steady (its barrel and
 granule storage small against the heat flows), else the comparison is reported as not conclusive (FAIL).
@@ -60,10 +60,16 @@ def main():
     rows = []  # (quantity, fully coupled, bridged) as rises above the feed temperature [K] or flows [W]
     rows.append(("granule outlet temperature rise [K]", win["granule_outlet_T_mean_degC"] - T_feed,
                  s["granule_outlet_T_mean_degC"] - T_feed))
+    # the fully coupled thermocouples: their mean over the measurement window. With the barrel's heat capacity
+    # scaled down the wall follows the instantaneous heat input (the readings scatter by about 1 K), and the
+    # field is linear in its sources: the window mean of the field is the field of the window-mean sources,
+    # which is what the bridge solves for.
+    meas = ts["measuring"] > 0.5
     for tc in s.get("thermocouples", []):
         col = "thermocouple_" + tc["name"] + "_K"
         if col in ts:
-            rows.append((f"thermocouple {tc['name']} rise [K]", ts[col][-1] - 273.15 - T_feed, tc["T_degC"] - T_feed))
+            x = ts[col][meas] - 273.15
+            rows.append((f"thermocouple {tc['name']} rise [K]", float(x.mean()) - T_feed, tc["T_degC"] - T_feed))
     bore_c, bore_b = win["bore_heat_flow_W"], s["barrel_heat_flow_W"]
     # is the fully coupled window steady? barrel and granule storage against the heat flows
     storage = abs(win["barrel_storage_W"]) / max(abs(bore_c), 1e-30)
