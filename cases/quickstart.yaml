@@ -15,7 +15,11 @@
 # check); with equal frictions it stalls (docs/blockflow.md).
 # What to expect (about 3 minutes on one core; 850 granules, 7e8 particle-steps): throughput about 14 kg/h
 # (stationary), torque about 5.7 N m, drive power about 180 W, specific drive power about 47 J/g, the
-# energy ledger closed to about 1e-6 of the drive work. The outlet zone applies only the part of the set
+# energy ledger closed to about 1e-6 of the drive work. Heat (bridged to the steady state after about 6 min
+# of operation): granules leave at about 33 degC (fed at 20), the barrel takes about 67 W through the bore
+# (its friction share; the pairs of thermocouples imply about 78 W, see validation/report/thermocouples.md),
+# thermocouples read 21-26 degC, the bath of 36 s in 5 L rises by about 0.13 K, and the enthalpy balance
+# closes to about 0.2 % of the drive power. The outlet zone applies only the part of the set
 # back pressure that its fill carries (printed as "outlet zone mean force ... of the set ..."; here about
 # 58 %, i.e. about 21 bar): 4 mm granules in a 5.5 mm channel pack far below the bulk value (about 0.45
 # upstream, less in the zone). Asking for the full force at a lower fill (zone_full_solid_fraction 0.3)
