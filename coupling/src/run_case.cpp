@@ -204,6 +204,12 @@ int run_case(const RunOptions& opt) {
   // a restart checks its checkpoint first (the case must be the same), then keeps the output up to it
   std::optional<io::ResumePoint> resume;
   if (!opt.restart.empty()) resume = check_feed_checkpoint(c, opt.restart);
+  // A fresh run in a folder that holds an earlier run's answers: those files go first, so that a run that
+  // fails (or is killed) never leaves the earlier summary or checkpoint looking like its own.
+  if (!resume)
+    for (const char* f : {"summary.json", "outlet_granules.csv", "checkpoint.bin", "channel_temperature.csv",
+                          "barrel_temperature.csv", "bridge_history.csv"})
+      std::filesystem::remove(opt.out_dir / f);
   io::RunOutput out(io::RunOutputOptions{.directory = opt.out_dir, .resume = resume}, meta);
 
   // 4. The scenario.

@@ -836,6 +836,7 @@ void System::compute_forces_t() {
   std::vector<Failure> failures(static_cast<size_t>(nt));
   std::vector<LargeOverlaps> large(static_cast<size_t>(nt));
   const double warn = kLargeOverlapFraction;
+  const double watch = std::min(warn, cfg_.max_overlap_fraction);  // below it neither counts nor fails
   const double dt = cfg_.dt;
   const double half = setup ? 0.0 : 0.5 * dt;  // setup: forces of the initial state, no kick, no history
   const double tdt = setup ? 0.0 : dt;         // history increment time
@@ -955,9 +956,10 @@ void System::compute_forces_t() {
       const double r = std::sqrt(r2);
       const Vec3 en = (1.0 / r) * d;
       const double delta = rs - r;
-      if (delta > warn * std::min(R[a], R[b])) {  // rare: the branch costs nothing in the common case
+      if (delta > watch * std::min(R[a], R[b])) {  // rare: the branch costs nothing in the common case
         const double rmin = std::min(R[a], R[b]);
-        lo.max_fraction = std::max(lo.max_fraction, delta / rmin), ++lo.contact_steps;
+        if (delta > warn * rmin)
+          lo.max_fraction = std::max(lo.max_fraction, delta / rmin), ++lo.contact_steps;
         if (delta > ovl * rmin && fl.kind == 0) fl = {1, a, b, delta};
       }
       const PairConst& pc = PC[MAT[a] * nm + MAT[b]];
@@ -1085,8 +1087,9 @@ void System::compute_forces_t() {
         wdmax_[s] = 0.0, wun_[s] = 0.0, wuel_[s] = 0.0, wdelta_[s] = 0.0;
         continue;
       }
-      if (delta > warn * R[p]) {
-        lo.max_fraction = std::max(lo.max_fraction, delta / R[p]), ++lo.contact_steps;
+      if (delta > watch * R[p]) {
+        if (delta > warn * R[p])
+          lo.max_fraction = std::max(lo.max_fraction, delta / R[p]), ++lo.contact_steps;
         if (delta > ovl * R[p] && fl.kind == 0) fl = {2, p, w, delta};
       }
       const PairConst& pc = PC[MAT[p] * nm + WL.material];

@@ -368,10 +368,10 @@ TEST(LargeOverlaps, AreCountedBelowTheGuard) {
   const auto lo = sys.large_overlaps();
   EXPECT_EQ(lo.contact_steps, 2);
   EXPECT_NEAR(lo.max_fraction, 0.4, 1e-3);
-  // and a run past the guard still stops
-  cfg.max_overlap_fraction = 0.3;
+  // and a run past the guard still stops, also with a guard below the counting threshold
+  cfg.max_overlap_fraction = 0.2;
   gt::dem::System stop(cfg, mats);
   stop.add_particle(0, 0, r, {0, 0, 0});
-  stop.add_particle(1, 0, r, {2 * r - 0.35 * r, 0, 0});
+  stop.add_particle(1, 0, r, {2 * r - 0.25 * r, 0, 0});
   EXPECT_THROW(stop.step(), gt::SimulationError);
 }

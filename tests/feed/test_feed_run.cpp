@@ -102,3 +102,23 @@ TEST(FeedRun, BadFeedInputIsRefusedWithTheKey) {
   refused("--set feed_run.measure_after='1 s'", "feed_run.measure_after");
   refused("--set granules.shape=cylinder --set granules.length_ratio=1", "granules.shape");
 }
+
+// A fresh run into a folder with an earlier run's answers removes them first: a run that then fails
+// (exit 3) leaves no summary or checkpoint that looks like its own.
+TEST(FeedRun, AFailedRunLeavesNoEarlierAnswersBehind) {
+  const fs::path out = scratch("stale");
+  fs::create_directories(out);
+  for (const char* f : {"summary.json", "checkpoint.bin", "outlet_granules.csv"})
+    std::ofstream(out / f) << "old";
+  const gt::test::Result r = gt::test::run_granutherm(
+      "run " + kCase + " -o " + out.string() + " -j 1 -q --set numerics.dem.max_overlap_fraction=0.001");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "outlet_granules.csv"));
+  if (fs::exists(out / "checkpoint.bin")) {  // only one the failing run wrote itself
+    std::ifstream in(out / "checkpoint.bin");
+    std::string head(3, '\0');
+    in.read(head.data(), 3);
+    EXPECT_NE(head, "old");
+  }
+}
