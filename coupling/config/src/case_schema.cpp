@@ -338,7 +338,8 @@ const Schema& case_schema() {
         .optional();
     s.section("shear_bed", shear_bed_section(), "a sheared granule bed (the DEM verification geometry)")
         .optional();
-    s.section("heat", heat_section(), "heat: granule temperatures, walls, barrel, bath (optional)").optional();
+    s.section("heat", heat_section(), "heat: granule temperatures, walls, barrel, bath (optional)")
+        .optional();
     s.section("screw", screw_section(), "the screw (feed-section cases)").optional();
     s.section("barrel", barrel_section(), "the barrel and its hopper opening (feed-section cases)")
         .optional();
