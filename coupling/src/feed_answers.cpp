@@ -217,8 +217,11 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   s["torque_Nm"] = torque;
   s["drive_power_W"] = drive_power;
   s["drive_power_from_torque_W"] = torque * std::abs(omega);
-  s["specific_drive_power_J_per_g"] = throughput > 0.0 ? drive_power / throughput * 1e-3 : 0.0;
-  if (!(throughput > 0.0)) s["specific_drive_power_note"] = "nothing left the outlet in the window";
+  // undefined without output: absent, never zero (DESIGN.md §5), with the reason beside it
+  if (throughput > 0.0)
+    s["specific_drive_power_J_per_g"] = drive_power / throughput * 1e-3;
+  else
+    s["specific_drive_power_note"] = "nothing left the outlet in the window: no specific drive power";
 
   s["power_by_partner_W"] = partner_power(e, at_start, sw, setup.hopper_walls, window);
   s["power_by_mechanism_W"] = mechanism_power(e, at_start, window);

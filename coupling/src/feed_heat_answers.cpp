@@ -145,7 +145,8 @@ void add_heat_answers(io::Json& s, const config::ResolvedCase& c, FeedHeat& heat
   s["barrel_heat_flow_W"] = bore_W;
   if (!heat.pairs().empty()) s["barrel_heat_flow_thermocouples_W"] = tc_flow;
   s["screw_heat_flow_W"] = screw_W;
-  s["granule_outlet_T_mean_degC"] = T_out - kC;
+  if (bridged || !f.outlet.empty())  // no granule left and nothing bridged: no outlet temperature
+    s["granule_outlet_T_mean_degC"] = T_out - kC;
 
   if (mdot > 0.0) {
     // water bath: the granules of collect_time, at the outlet temperature (bridged: the stream's; coupled:

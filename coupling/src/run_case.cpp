@@ -111,7 +111,11 @@ void print_answers(const io::Json& s) {
         st.at("second_half").as_double(), st.at("difference_std_error").as_double());
     fmt::print("  screw torque              {:.4g} N m (drive power from torque {:.4g} W)\n",
                s.at("torque_Nm").as_double(), s.at("drive_power_from_torque_W").as_double());
-    fmt::print("  specific drive power      {:.4g} J/g\n", s.at("specific_drive_power_J_per_g").as_double());
+    if (s.contains("specific_drive_power_J_per_g"))
+      fmt::print("  specific drive power      {:.4g} J/g\n",
+                 s.at("specific_drive_power_J_per_g").as_double());
+    else
+      fmt::print("  specific drive power      - ({})\n", s.at("specific_drive_power_note").as_string());
     fmt::print("  outlet zone               mean force {:.4g} N of the set {:.4g} N (p x channel area)\n",
                f.at("outlet_zone_force_mean_N").as_double(), f.at("outlet_zone_force_set_N").as_double());
     if (f.contains("large_overlaps") && f.at("large_overlaps").at("contact_steps").as_int() > 0) {

@@ -213,3 +213,30 @@ TEST(DoeRunner, FitNamesAMissingResponse) {
   EXPECT_NE(msg.find("'throughput_kg_per_h' is not a number"), std::string::npos) << msg;
   EXPECT_NE(msg.find("drive_power_W, granules.count"), std::string::npos) << msg;
 }
+
+// A response that is undefined at some points (absent from their summaries, with the summary's note, as the
+// specific drive power of a point that conveyed nothing) leaves those points out of that response's fit;
+// the other responses use every point.
+TEST(DoeRunner, PointsWithoutAResponseAreLeftOutOfItsFit) {
+  Scratch dir("undefined_response");
+  const Study s = prepare_study(load_plan(kSrc + "/tests/data/doe/fake_ccd.yaml"), dir.path() / "out");
+  write_study(s, kFake);
+  unsetenv("FAKE_FAIL_SEED");
+  unsetenv("FAKE_LOG");
+  RunReport r = run_points(s, kFake, RunnerOptions{.concurrent = 2, .threads = 1}, nullptr);
+  ASSERT_EQ(r.failed, 0);
+  // point 001 conveyed nothing: no throughput, the note says why
+  write_file(dir / "out/points/001/summary.json",
+             "{\"drive_power_W\": 5.25, \"power_by_partner_W\": {\"granule\": 2.625}, \"throughput_note\": "
+             "\"nothing left the outlet\"}");
+  const std::vector<ResponseFit> fits = fit_study(s);
+  ASSERT_EQ(fits.size(), 3u);
+  EXPECT_EQ(fits[0].points_used, static_cast<int>(s.points.size()));
+  EXPECT_EQ(fits[1].response, "throughput_kg_per_h");
+  EXPECT_EQ(fits[1].points_used, static_cast<int>(s.points.size()) - 1);
+  const auto& ex = fits[1].json.at("points_excluded").as_array();
+  ASSERT_EQ(ex.size(), 1u);
+  EXPECT_EQ(ex[0].at("point").as_string(), "001");
+  EXPECT_EQ(ex[0].at("why").as_string(), "nothing left the outlet");
+  EXPECT_GT(fits[1].json.at("r2").as_double(), 0.999);  // the fake's response is linear: still exact
+}

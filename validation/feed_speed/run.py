@@ -45,7 +45,7 @@ def main():
             s = json.load(f)
         bf = s.get("block_flow", {})
         rows.append({"rpm": n, "kg_h": s["throughput_kg_per_h"], "W": s["drive_power_W"],
-                     "J_g": s["specific_drive_power_J_per_g"], "Nm": s["torque_Nm"],
+                     "J_g": s.get("specific_drive_power_J_per_g", float("nan")), "Nm": s["torque_Nm"],
                      "stationary": s["feed_section"]["throughput_stationarity_kg_per_h"]["stationary"],
                      "zone": s["feed_section"]["outlet_zone_force_mean_N"] / s["feed_section"]["outlet_zone_force_set_N"],
                      "residual": s["energy_ledger_J"]["residual_rel"],

@@ -443,28 +443,49 @@ std::vector<ResponseFit> fit_study(const Study& s) {
   for (size_t ri = 0; ri < responses.size(); ++ri) {
     const std::string& resp = responses[ri];
     const std::string key = ri == 0 ? "fit.primary" : "fit.responses";
+    // A point whose summary lacks the response (undefined there: no specific drive power without output,
+    // DESIGN.md §5 "absent, never zero") is left out of this response's fit and listed; a response that no
+    // point has is a mistake in the plan.
     std::vector<Point> x;
     std::vector<double> y;
+    std::vector<size_t> used;
+    Json excluded = Json::array();
     for (size_t d = 0; d < done.size(); ++d) {
       try {
         y.push_back(summary_number(summaries[d], resp));
+        x.push_back(done[d]->coded);
+        used.push_back(d);
       } catch (const io::IoError&) {
-        std::vector<std::string> have;
-        numeric_paths(summaries[d], "", have);
-        c.fail(key, fmt::format("'{}' is not a number in points/{}/summary.json; its numbers: {}", resp,
-                                done[d]->id, fmt::join(have, ", ")));
+        Json e = Json::object();
+        e["point"] = done[d]->id;
+        // the summary's own reason where it gives one: a "<stem>_note" whose stem begins the response's name
+        // (specific_drive_power_note for specific_drive_power_J_per_g)
+        std::string why = "not in its summary.json";
+        if (summaries[d].is_object())
+          for (const auto& [k, v] : summaries[d].as_object())
+            if (k.size() > 5 && k.ends_with("_note") && resp.starts_with(k.substr(0, k.size() - 5)) &&
+                v.is_string())
+              why = v.as_string();
+        e["why"] = why;
+        excluded.push_back(e);
       }
-      x.push_back(done[d]->coded);
+    }
+    if (used.empty()) {
+      std::vector<std::string> have;
+      numeric_paths(summaries.front(), "", have);
+      c.fail(key,
+             fmt::format("'{}' is not a number in any point's summary.json; the numbers of points/{}: {}",
+                         resp, done.front()->id, fmt::join(have, ", ")));
     }
     ResponseFit rf;
     rf.response = resp;
-    rf.points_used = static_cast<int>(done.size());
+    rf.points_used = static_cast<int>(used.size());
     try {
       rf.fit = fit_response_surface(x, y, model_terms(static_cast<int>(plan.factors.size()), plan.fit.model),
                                     symbols, FitOptions{plan.fit.backward_elimination, plan.fit.alpha});
     } catch (const std::invalid_argument& e) {
-      c.fail("fit.model",
-             fmt::format("{}: {} ({} of {} points finished)", resp, e.what(), done.size(), s.points.size()));
+      c.fail("fit.model", fmt::format("{}: {} ({} of {} points finished, {} of them with this response)",
+                                      resp, e.what(), done.size(), s.points.size(), used.size()));
     }
     const Fit& f = rf.fit;
 
@@ -472,7 +493,8 @@ std::vector<ResponseFit> fit_study(const Study& s) {
     j["response"] = resp;
     j["plan"] = plan.name;
     j["model"] = c.text("fit.model");
-    j["points_used"] = static_cast<std::int64_t>(done.size());
+    j["points_used"] = static_cast<std::int64_t>(used.size());
+    j["points_excluded"] = excluded;
     j["points_total"] = static_cast<std::int64_t>(s.points.size());
     j["r2"] = number(f.r2);
     j["r2_adj"] = number(f.r2_adj);
@@ -531,16 +553,17 @@ std::vector<ResponseFit> fit_study(const Study& s) {
     // Points: observed, fitted, and the block-flow baseline beside them.
     Json pts = Json::array();
     bool any_bf = false;
-    for (size_t d = 0; d < done.size(); ++d) {
+    for (size_t k = 0; k < used.size(); ++k) {
+      const size_t d = used[k];
       Json p = Json::object();
       p["id"] = done[d]->id;
       Json coded = Json::array();
       for (double v : done[d]->coded) coded.push_back(v);
       p["coded"] = coded;
-      p["observed"] = number(y[d]);
-      p["fitted"] = number(f.fitted[d]);
-      p["residual"] = number(f.residuals[d]);
-      p["leverage"] = number(f.leverage[d]);
+      p["observed"] = number(y[k]);
+      p["fitted"] = number(f.fitted[k]);
+      p["residual"] = number(f.residuals[k]);
+      p["leverage"] = number(f.leverage[k]);
       Json bf = nullptr;
       if (done[d]->block_flow.is_object()) {
         try {
