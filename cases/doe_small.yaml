@@ -11,12 +11,12 @@
 # cases/doe_seed.yaml varies both, as the seed study did.
 #
 # Run (2 cores): granutherm doe cases/doe_small.yaml -o doe-small --run -J 2 -j 1 --fit --plot
-# Measured (2026-12-13, 2 cores, --run -J 2 -j 1): the 14 runs took 9 min, but only 3 finished (150 rpm /
-# 36 bar / f 0.1; 150 rpm / 164 bar / f 0.1, which conveyed nothing; 640 rpm / 36 bar / f 0.1). The other 11
-# stopped with the overlap guard (45 % of the radius): at screw friction 0.2-0.3 and at higher pressure or
-# speed the plastic PA6 contacts of 4 mm spheres do not carry the load with small overlaps, and at 395-640 rpm
-# granules are pinched between the flight and the hopper opening's downstream edge. So the fit cannot be
-# made yet (3 points for 10 terms); see docs/feed-section.md, "Limits".
+# Measured (2026-12-13, 2 shared cores, --run -J 2 -j 1; validation/report/doe_small/README.md): all 14 points
+# finish with the overlap guard at 80 % (below); 16 runs summed to 88 min of wall time on a busy machine (about
+# 25 min at J = 2 on 2 quiet cores, estimated). Drive power: R^2 0.974, adjusted 0.915, predicted 0.690, 4 residual
+# dof; throughput: R^2 0.986. The 150 rpm / 164 bar corner conveys nothing, so its specific drive power and outlet
+# temperature are undefined (left out of those fits: 2 residual dof, poor fits near the stall). The primary
+# response is therefore the drive power, as in the seed's Figure 3.
 plan:
   name: doe_small
   description: >-
@@ -43,6 +43,6 @@ factors:
     high: 0.3
 
 fit:
-  primary: specific_drive_power_J_per_g
-  responses: [drive_power_W, throughput_kg_per_h, granule_outlet_T_mean_degC]
+  primary: drive_power_W
+  responses: [specific_drive_power_J_per_g, throughput_kg_per_h, granule_outlet_T_mean_degC]
   model: quadratic
