@@ -171,7 +171,7 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   if (!(window > 0.0)) {  // a step budget that ends before the measurement window (bench b2)
     io::Json s = io::Json::object();
     s["simulated_time_s"] = sys.time();
-    s["granules_count"] = static_cast<std::int64_t>(sys.particles().size());
+    s["granules_count"] = static_cast<std::int64_t>(granules_in(sys));
     return s;
   }
   const dem::EnergyLedger& at_start = st.at_start;
@@ -207,11 +207,13 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   s["pi_N"] = derived.pi_n;
   s["simulated_time_s"] = sys.time();
   io::Json granules = io::Json::object();
-  granules["count"] = static_cast<std::int64_t>(sys.particles().size());
+  granules["count"] = static_cast<std::int64_t>(granules_in(sys));
   granules["inserted"] = static_cast<std::int64_t>(st.inserted);
-  granules["initial_fill"] = static_cast<std::int64_t>(st.prefilled);
+  granules["initial_fill"] = static_cast<std::int64_t>(st.prefilled / setup.spheres_per_granule);
   granules["left"] = static_cast<std::int64_t>(st.left_total);
-  granules["shape"] = "sphere";
+  granules["shape"] = std::string(setup.shape);
+  if (setup.spheres_per_granule > 1)
+    granules["spheres_per_granule"] = static_cast<std::int64_t>(setup.spheres_per_granule);
   s["granules"] = granules;
   s["throughput_kg_per_h"] = throughput * 3600.0;
   s["torque_Nm"] = torque;

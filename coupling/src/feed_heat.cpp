@@ -122,12 +122,16 @@ FeedHeat::FeedHeat(const config::ResolvedCase& c, const FeedHeatGeometry& g)
 
 FeedHeat::~FeedHeat() = default;
 
-void FeedHeat::add_granule(long long id, double mass, bool from_feed) {
-  const auto k = static_cast<size_t>(id);
-  if (node_.size() <= k) node_.resize(k + 1, thermal::kNoNode), mass_.resize(k + 1, 0.0);
+void FeedHeat::add_granule(long long id, double mass, bool from_feed, int spheres) {
+  const auto k = static_cast<size_t>(id), n = static_cast<size_t>(spheres);
+  if (node_.size() < k + n)
+    node_.resize(k + n, thermal::kNoNode), mass_.resize(k + n, 0.0), spheres_.resize(k + n, 0);
+  if (owner_.size() < k + n) owner_.resize(k + n, -1);
   node_[k] =
       net_.add_granule({.mass = mass, .curve = granule_curve_, .T0 = from_feed ? T_feed_ : T_init_}).surface;
   mass_[k] = mass;
+  spheres_[k] = spheres;
+  for (size_t j = 0; j < n; ++j) owner_[k + j] = id;
 }
 
 double FeedHeat::remove_granule(long long id) {
@@ -148,8 +152,9 @@ double FeedHeat::remove_granule(long long id) {
 }
 
 thermal::NodeId FeedHeat::node_of(long long id) const {
-  return id >= 0 && static_cast<size_t>(id) < node_.size() ? node_[static_cast<size_t>(id)]
-                                                           : thermal::kNoNode;
+  if (id < 0 || static_cast<size_t>(id) >= owner_.size()) return thermal::kNoNode;
+  const long long g = owner_[static_cast<size_t>(id)];
+  return g >= 0 ? node_[static_cast<size_t>(g)] : thermal::kNoNode;
 }
 
 double FeedHeat::granule_temperature_K(long long id) const {
@@ -175,7 +180,7 @@ void FeedHeat::collect(const dem::System& sys) {
       z = r.point.z;
     } else {
       if (index_of.empty()) {
-        index_of.assign(node_.size(), -1);
+        index_of.assign(owner_.size(), -1);
         for (size_t i = 0; i < p.size(); ++i)
           if (static_cast<size_t>(p.id[i]) < index_of.size())
             index_of[static_cast<size_t>(p.id[i])] = static_cast<int>(i);
@@ -304,8 +309,11 @@ void FeedHeat::advance(const dem::System& sys, bool measuring) {
       const thermal::NodeId n = node_of(p.id[i]);
       if (n == thermal::kNoNode) continue;
       const auto kk = static_cast<size_t>(barrel_->bin_at(p.x[i].z));
-      stats_.granule_mass_s[kk] += mass_[static_cast<size_t>(p.id[i])] * dt;
-      stats_.granule_mass_T_s[kk] += mass_[static_cast<size_t>(p.id[i])] * net_.temperature(n) * dt;
+      // a pellet's mass shared by its spheres
+      const auto g = static_cast<size_t>(owner_[static_cast<size_t>(p.id[i])]);
+      const double m = mass_[g] / spheres_[g];
+      stats_.granule_mass_s[kk] += m * dt;
+      stats_.granule_mass_T_s[kk] += m * net_.temperature(n) * dt;
     }
     stats_.window_s += dt;
   }

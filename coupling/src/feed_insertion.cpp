@@ -21,8 +21,146 @@ double GranuleSource::next_diameter() {
   }
 }
 
+double GranuleSource::extent_max() const {
+  return pellet ? 2.0 * pellet->bounding_radius() * d_max / pellet->reference_diameter : d_max;
+}
+
+int GranuleSource::spheres_per_granule() const {
+  return pellet ? static_cast<int>(pellet->radius.size()) : 1;
+}
+
+namespace {
+
+// A pellet of diameter d: its body shape and its bounding radius.
+struct Pellet {
+  dem::BodyShape shape;
+  double bound = 0.0, volume = 0.0;
+};
+Pellet next_pellet(GranuleSource& src) {
+  const dem::ClumpTemplate& t = *src.pellet;
+  const double scale = src.next_diameter() / t.reference_diameter;
+  return {.shape = t.body(src.density, scale),
+          .bound = t.bounding_radius() * scale,
+          .volume = t.volume * scale * scale * scale};
+}
+
+// Uniform over SO(3): a normalised 4-D Gaussian (as dem::random_orientations).
+dem::Quat random_orientation(dem::NormalSampler& s) {
+  const double w = s.normal(), x = s.normal(), y = s.normal(), z = s.normal();
+  return dem::normalized(dem::Quat{w, x, y, z});
+}
+
+// Adds pellet `pl` as granule st.next_id (it takes one id per sphere), with its node.
+void add_pellet(dem::System& sys, const Pellet& pl, dem::Vec3 x, dem::Quat q, GranuleSource& src,
+                FeedState& st, FeedHeat* heat, bool from_feed) {
+  const auto n = static_cast<int>(pl.shape.offset.size());
+  const long long id = st.next_id;
+  sys.add_body(id, src.material, pl.shape, x, q);
+  if (heat) heat->add_granule(id, pl.shape.mass, from_feed, n);
+  st.next_id += n;
+  st.entered.insert(st.entered.end(), static_cast<size_t>(n), from_feed ? sys.time() : -1.0);
+}
+
+// fill_channel for pellets: the same random sequential addition with bounding spheres, at random
+// orientations, every sphere of a pellet clear of the root, the bore and every wall.
+void fill_channel_pellets(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const FillChannel& ch,
+                          GranuleSource& src, FeedState& st, FeedHeat* heat) {
+  const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
+  const double d_max = src.d_max;
+  dem::NormalSampler& places = src.places;
+  const double cell = src.extent_max();
+  const int ncz = static_cast<int>(std::ceil(z_out / cell)) + 1,
+            ncx = static_cast<int>(std::ceil(2 * Rb / cell)) + 1;
+  std::vector<std::vector<int>> grid(static_cast<size_t>(ncz * ncx * ncx));
+  std::vector<dem::Vec3> pos;
+  std::vector<double> rad;  // bounding radii
+  auto cell_of = [&](const dem::Vec3& x, int& i, int& j, int& k) {
+    i = std::clamp(static_cast<int>((x.x + Rb) / cell), 0, ncx - 1);
+    j = std::clamp(static_cast<int>((x.y + Rb) / cell), 0, ncx - 1);
+    k = std::clamp(static_cast<int>(x.z / cell), 0, ncz - 1);
+  };
+  const double target = 0.45 * ch.area * z_out;
+  const long long tries = static_cast<long long>(100.0 * target / src.pellet->volume);
+  double volume = 0.0;
+  dem::WallContacts wc;
+  Pellet pl = next_pellet(src);
+  for (long long a = 0; a < tries && volume < target; ++a) {
+    const double r = pl.bound;
+    const double rho = std::sqrt(Rs * Rs + (Rb * Rb - Rs * Rs) * places.uniform());
+    const double th = 2 * kPi * places.uniform();
+    const dem::Vec3 x{rho * std::cos(th), rho * std::sin(th), r + (z_out - 2 * r) * places.uniform()};
+    const dem::Quat q = random_orientation(places);
+    int ci, cj, ck;
+    cell_of(x, ci, cj, ck);
+    bool free = true;
+    for (int dk = -1; dk <= 1 && free; ++dk)
+      for (int dj = -1; dj <= 1 && free; ++dj)
+        for (int di = -1; di <= 1 && free; ++di) {
+          const int ii = ci + di, jj = cj + dj, kk = ck + dk;
+          if (ii < 0 || jj < 0 || kk < 0 || ii >= ncx || jj >= ncx || kk >= ncz) continue;
+          for (int o : grid[static_cast<size_t>((kk * ncx + jj) * ncx + ii)]) {
+            const dem::Vec3 d = x - pos[o];
+            const double rs = r + rad[o] + 0.01 * d_max;
+            if (dot(d, d) < rs * rs) {
+              free = false;
+              break;
+            }
+          }
+        }
+    // every sphere clear of root and bore, and of the flight and the end plate (a geometry query each)
+    for (size_t k = 0; k < pl.shape.offset.size() && free; ++k) {
+      const dem::Vec3 xs = x + dem::rotate(q, pl.shape.offset[k]);
+      const double rs = pl.shape.radius[k], rho_s = std::hypot(xs.x, xs.y);
+      if (rho_s + rs > Rb - 0.01 * d_max || rho_s - rs < Rs + 0.01 * d_max) free = false;
+      if (!free) break;
+      wc.clear();
+      geo.query({xs.x, xs.y, xs.z}, rs, 0.0, wc, 0.02 * d_max);
+      free = wc.size == 0;
+    }
+    if (!free) continue;
+    grid[static_cast<size_t>((ck * ncx + cj) * ncx + ci)].push_back(static_cast<int>(pos.size()));
+    pos.push_back(x), rad.push_back(r);
+    volume += pl.volume;
+    add_pellet(sys, pl, x, q, src, st, heat, false);
+    pl = next_pellet(src);
+  }
+}
+
+// flood_feed for pellets: bounding spheres free of every sphere near the layer and of each other.
+void flood_feed_pellets(dem::System& sys, const HopperLayer& layer, GranuleSource& src, FeedState& st,
+                        FeedHeat* heat) {
+  const double half_w = layer.half_width, L_open = layer.length, y_insert = layer.y;
+  const double d_max = src.d_max, ext = src.extent_max();
+  if (2.0 * half_w < ext * 1.05 || L_open < ext * 1.05) return;
+  const auto& p = sys.particles();
+  std::vector<dem::Vec3> near;  // spheres high enough to touch the insertion layer, then the new pellets
+  std::vector<double> near_r;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.x[i].y > y_insert - 1.5 * ext) near.push_back(p.x[i]), near_r.push_back(p.radius[i]);
+  for (int a = 0; a < layer.attempts; ++a) {
+    const Pellet pl = next_pellet(src);
+    const double r = pl.bound;
+    const double x = -half_w + r + (2.0 * (half_w - r)) * src.places.uniform();
+    const double z = r + (L_open - 2.0 * r) * src.places.uniform();
+    const dem::Vec3 at{x, y_insert, z};
+    bool free = true;
+    for (size_t k = 0; k < near.size() && free; ++k) {
+      const dem::Vec3 d = at - near[k];
+      const double rs = r + near_r[k] + 0.01 * d_max;
+      free = dot(d, d) >= rs * rs;
+    }
+    if (!free) continue;
+    add_pellet(sys, pl, at, random_orientation(src.places), src, st, heat, true);
+    near.push_back(at), near_r.push_back(r);
+    ++st.inserted;
+  }
+}
+
+}  // namespace
+
 void fill_channel(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const FillChannel& ch,
                   GranuleSource& src, FeedState& st, FeedHeat* heat) {
+  if (src.pellet) return fill_channel_pellets(sys, geo, ch, src, st, heat);
   const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
   const double d_mean = src.d_mean, d_max = src.d_max;
   dem::NormalSampler& places = src.places;
@@ -90,6 +228,7 @@ HopperLayer hopper_layer(double bore_radius, double fill_level, double half_widt
 
 void flood_feed(dem::System& sys, const HopperLayer& layer, GranuleSource& src, FeedState& st,
                 FeedHeat* heat) {
+  if (src.pellet) return flood_feed_pellets(sys, layer, src, st, heat);
   const double half_w = layer.half_width, L_open = layer.length, y_insert = layer.y;
   const double d_max = src.d_max;
   if (2.0 * half_w < d_max * 1.05 || L_open < d_max * 1.05) return;

@@ -5,9 +5,10 @@
 //   1. materials, granule sizes, time step; the analytic screw and barrel as four DEM walls;
 //   2. the hopper: vertical walls on the opening's edges, clipped to outside the bore, and a lid;
 //   3. the outlet: the outlet plane z_out = z_end - d_max, one granule diameter before the flight's end (so
-//      no granule reaches the flight's end face, whose edges the geometry does not model); the back-pressure
-//      zone [z_out - zone_length, z_out), whose granules share the axial force -p A_channel by mass
-//      (A_channel: the annulus less the flight); granules whose centre passes z_out leave and are logged;
+//      no granule reaches the flight's end face, whose edges the geometry does not model; pellets: the
+//      diameter of their bounding sphere); the back-pressure zone [z_out - zone_length, z_out), whose
+//      granules share the axial force -p A_channel by mass (A_channel: the annulus less the flight; pellets
+//      by their centre of mass); granules whose centre (of mass) passes z_out leave and are logged;
 //   4. the channel starts empty or filled (a loose random sequential addition), the hopper is flood-fed by
 //      overlap-free insertion of granules at rest up to the fill level (feed_insertion.cpp);
 //   5. time loop; from `measure_after` on: torque every step, contacts every sample (power by segment,
@@ -104,8 +105,15 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double d_mean = c.si("granules.diameter");
   const double d_min = d_mean * (1.0 - c.si("granules.diameter_limit"));
   const double d_max = d_mean * (1.0 + c.si("granules.diameter_limit"));
+  // pellets (multi-sphere rigid bodies) or spheres; the smallest sphere sets the clearance check, the time
+  // step and the skin
+  const dem::ClumpTemplate tmpl = read_granule_template(c);
+  const bool pellets = tmpl.kind != dem::ClumpTemplate::Kind::sphere;
+  const double r_small = pellets ? 0.5 * d_min * *std::min_element(tmpl.radius.begin(), tmpl.radius.end()) /
+                                       (0.5 * tmpl.reference_diameter)
+                                 : 0.5 * d_min;
   try {
-    geo.check_sphere_radius(0.5 * d_min);
+    geo.check_sphere_radius(r_small);
   } catch (const std::invalid_argument& e) {
     c.fail("screw.flight_clearance", e.what());
   }
@@ -113,8 +121,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const dem::ScrewDerived derived =
       dem::derived_quantities(fg.screw, rho_g, mats.table[granule_mat].shear_modulus);
   const dem::TimeStepInfo ts =
-      dem::compute_time_step(mats.table, {granule_mat}, {barrel_mat, screw_mat, end_mat, hopper_mat},
-                             0.5 * d_min, model, c.si("numerics.dem.time_step_fraction"));
+      dem::compute_time_step(mats.table, {granule_mat}, {barrel_mat, screw_mat, end_mat, hopper_mat}, r_small,
+                             model, c.si("numerics.dem.time_step_fraction"));
   const auto seed = static_cast<uint64_t>(c.integer("numerics.seed"));
   dem::NormalSampler sizes(seed), places(seed ^ 0x9e3779b97f4a7c15ULL);
   const double sd = c.si("granules.diameter_sd") * d_mean;
@@ -124,12 +132,15 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
                        .d_min = d_min,
                        .d_max = d_max,
                        .sizes = sizes,
-                       .places = places};
+                       .places = places,
+                       .pellet = pellets ? &tmpl : nullptr,
+                       .density = rho_g};
+  const double extent = source.extent_max();  // d_max, or a pellet's bounding diameter
 
   const double Rb = geo.bore_radius(), Rs = geo.root_radius();
   const double z_end = fg.screw.z_end_m, L_open = fg.hopper.z_end_m;
   const double zone_len = c.si("outlet.zone_length");
-  const double z_out = z_end - d_max;  // the outlet plane: granules past it leave
+  const double z_out = z_end - extent;  // the outlet plane: granules (their centres of mass) past it leave
   if (!(zone_len < z_out - L_open))
     c.fail("outlet.zone_length",
            fmt::format("must be shorter than the screw after the hopper opening less one granule diameter "
@@ -141,8 +152,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double hopper_h = c.si("hopper.height"), fill_level = c.si("hopper.fill_level");
   const double half_w = Rb * std::sin(fg.hopper.half_angle_rad);  // half the window's chord
 
-  dem::SystemConfig cfg = read_system_numerics(c, model, ts.chosen_s, d_min);
-  const double margin = 2.0 * d_max;
+  dem::SystemConfig cfg = read_system_numerics(c, model, ts.chosen_s, pellets ? 2.0 * r_small : d_min);
+  const double margin = 2.0 * extent;
   const double Rx = Rb + groove_depth + margin;
   cfg.box.lo = {-Rx, -Rx, -margin};
   cfg.box.hi = {Rx, Rb + hopper_h + margin, z_out + 2.0 * margin};
@@ -210,7 +221,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
                  source, st, heat.get());
   st.prefilled = st.next_id;
   // Flood feed: granules at rest in a layer under the fill level, wherever they do not overlap.
-  const HopperLayer layer = hopper_layer(Rb, fill_level, half_w, L_open, d_max);
+  const HopperLayer layer = hopper_layer(Rb, fill_level, half_w, L_open, extent);
   if (!restarting) flood_feed(sys, layer, source, st, heat.get());
 
   out.set_meta("time_step_s", ts.chosen_s);
@@ -301,11 +312,13 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       const auto& p = sys.particles();
       const double t = sys.time();
       const double leave_at = z_out;
-      const bool leaving =
-          std::any_of(p.x.begin(), p.x.end(), [&](const dem::Vec3& x) { return x.z >= leave_at; });
+      const dem::RigidBodies& bodies = sys.bodies();
+      bool leaving = false;
+      for (size_t i = 0; i < p.size() && !leaving; ++i) leaving = p.body[i] < 0 && p.x[i].z >= leave_at;
+      for (int b = 0; b < bodies.size() && !leaving; ++b) leaving = bodies.position(b).z >= leave_at;
       if (leaving && (st.measuring || heat)) harvest(false);
       for (size_t i = 0; i < p.size(); ++i) {
-        if (!(p.x[i].z >= leave_at)) continue;
+        if (p.body[i] >= 0 || !(p.x[i].z >= leave_at)) continue;
         const long long id = p.id[i];
         const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
         st.departed.push_back(
@@ -313,6 +326,18 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
         ++st.left_total;
         if (st.measuring) st.mass_left_window += p.mass[i];
         sys.remove_particle_at(static_cast<int>(i));
+      }
+      // pellets leave whole when their centre of mass passes z_out, logged once with the body's mass
+      for (int b = 0; b < bodies.size(); ++b) {
+        const dem::Vec3 x = bodies.position(b);
+        if (!(x.z >= leave_at)) continue;
+        const long long id = bodies.first_sphere_id(b);
+        const double m = bodies.mass(b);
+        const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
+        st.departed.push_back({id, m, t, x.x, x.y, x.z, st.entered[id], st.entered[id] < 0.0, T});
+        ++st.left_total;
+        if (st.measuring) st.mass_left_window += m;
+        sys.remove_body(b);
       }
     }
     if (sys.time() >= st.next_insert - 0.5 * cfg.dt) {
@@ -343,7 +368,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       const auto& l = sys.ledger();
       io::TimeseriesRecord row{
           {"time", t},
-          {"granules", static_cast<double>(sys.particles().size())},
+          {"granules", static_cast<double>(granules_in(sys))},
           {"granules_left", static_cast<double>(st.left_total)},
           {"torque_Nm", drive_torque()},
           {"kinetic_J", l.kinetic + l.rotational},
@@ -359,7 +384,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       st.next_series += series_dt;
     }
     if (progress)
-      progress->update(t, fmt::format("{} granules, {} left, torque {:.3g} N m", sys.particles().size(),
+      progress->update(t, fmt::format("{} granules, {} left, torque {:.3g} N m", granules_in(sys),
                                       st.left_total, drive_torque()));
   }
   const double loop_wall =
@@ -386,7 +411,9 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
                        .back_pressure = p_back,
                        .annulus = annulus,
                        .binned_window = window_len,
-                       .bins = nbins},
+                       .bins = nbins,
+                       .shape = dem::ClumpTemplate::kind_name(tmpl.kind),
+                       .spheres_per_granule = source.spheres_per_granule()},
                       sys, st, loop_wall, heat.get(), out.directory());
 }
 

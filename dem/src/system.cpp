@@ -897,21 +897,42 @@ void System::compute_forces_t() {
   std::vector<long long> missed(static_cast<size_t>(nt), 0);
   Vec3* __restrict FO = p_.force.data();
   Vec3* __restrict TO = p_.torque.data();
-  // outlet zone: the free spheres in it share force_z by mass (serial sum: the same bits for any thread
-  // count)
+  // outlet zone: the free spheres in it, and the rigid bodies whose centre of mass lies in it, share force_z
+  // by mass (serial sums: the same bits for any thread count)
   const bool zone_on = zone_.enabled();
   const double zb = zone_.z_begin, ze = zone_.z_end;
   double zone_mass = 0.0;
   zone_count_ = 0;
-  if (zone_on)
+  if (zone_on) {
     for (int p = 0; p < n; ++p)
       if (BD[p] < 0 && X[p].z >= zb && X[p].z < ze) zone_mass += M[p], ++zone_count_;
+    for (int b = 0; b < bodies_.size(); ++b)
+      if (bodies_.x_[b].z >= zb && bodies_.x_[b].z < ze) zone_mass += bodies_.mass_[b], ++zone_count_;
+  }
   const double zone_accel =
       zone_mass > 0.0 ? zone_.force_z / std::max(zone_mass, zone_.mass_full) : 0.0;  // [N/kg]
   zone_mass_ = zone_mass;
   const double zone_dir = zone_.force_z < 0.0 ? -1.0 : 1.0;
   const double inv_release = zone_.release_speed > 0.0 ? 1.0 / zone_.release_speed : 0.0;
   double* __restrict ZF = p_.zone_force.data();
+  // bodies: the axial force at the centre of mass (no torque), kept on the body's first sphere's zone_force
+  // (RigidBodies::finish adds it to the body's force); its work as for a free sphere, with the body's
+  // mid-step velocity
+  double body_zone_force = 0.0, body_zone_work = 0.0;
+  if (zone_on)
+    for (int b = 0; b < bodies_.size(); ++b) {
+      const int first = bodies_.index_[static_cast<size_t>(bodies_.start_[b])];
+      double fz = 0.0;
+      const double vz = bodies_.v_[b].z;
+      if (bodies_.x_[b].z >= zb && bodies_.x_[b].z < ze) {
+        const double with = zone_dir * vz;
+        const double sc = (inv_release > 0.0 && with > 0.0) ? std::max(0.0, 1.0 - with * inv_release) : 1.0;
+        fz = sc * zone_accel * bodies_.mass_[b];
+        body_zone_force += fz;
+      }
+      if (!setup) body_zone_work += 0.5 * dt * (ZF[first] + fz) * vz;
+      ZF[first] = fz;
+    }
 
 #pragma omp parallel if (n > kParallelMin)
   {
@@ -1225,6 +1246,7 @@ void System::compute_forces_t() {
   ledger_.potential = sum[L.potential()] + potential_offset_;
   ledger_.zone_work += sum[L.zone_work()];
   zone_applied_ = sum[L.zone_force()];
+  if (zone_on && !bodies_.empty()) ledger_.zone_work += body_zone_work, zone_applied_ += body_zone_force;
   touching_pairs_ = static_cast<long long>(sum[L.touching()]);
   for (int w = 0; w < nw; ++w) wall_force_[w] = {}, wall_moment_[w] = {};
   for (size_t s = 0; s < nws; ++s) {
@@ -1259,7 +1281,7 @@ void System::compute_forces() {
     roll(HY{}, TM{});
   const bool setup = !ledger_started_;
   if (!bodies_.empty()) {
-    const BodyEnergies e = bodies_.finish(p_, setup ? 0.0 : 0.5 * cfg_.dt, cfg_.gravity);
+    const BodyEnergies e = bodies_.finish(p_, setup ? 0.0 : 0.5 * cfg_.dt, cfg_.gravity, zone_.enabled());
     ledger_.kinetic += e.kinetic, ledger_.rotational += e.rotational, ledger_.potential += e.potential;
     if (!std::isfinite(e.kinetic + e.rotational + e.potential))
       fail("NaN or infinite velocity of a rigid body", -1, "",

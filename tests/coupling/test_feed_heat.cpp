@@ -4,7 +4,7 @@
 //     heat out of the barrel (1e-3);
 //   - an adiabatic barrel and screw: the heat stored in granules, barrel and screw together (plus what the
 //     granules carried out, less what they brought in) equals the DEM's dissipation (1e-3), with the screw
-//     adiabatic and with a conducting (lumped) screw;
+//     adiabatic and with a conducting (lumped) screw, and with multi-sphere pellets (one node per pellet);
 //   - the bridged run of tests/data/cases/tiny_screw_heat.yaml: every answer of DESIGN.md §5 present, the
 //     bridge's own energy balance closed at its steady state, the bath's mass = throughput x collect time,
 //     T_mix against the bath calculation, the outlet log and frames carry temperatures;
@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kCase = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_heat.yaml";
+const std::string kPellets = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_pellets_heat.yaml";
 
 fs::path scratch(const std::string& name) {
   const fs::path p =
@@ -39,11 +40,12 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-gt::io::Json run_ok(const std::string& name, const std::string& extra, fs::path* out_dir = nullptr) {
+gt::io::Json run_ok(const std::string& name, const std::string& extra, fs::path* out_dir = nullptr,
+                    const std::string& case_file = kCase) {
   const fs::path out = scratch(name);
   if (out_dir) *out_dir = out;
   const gt::test::Result r =
-      gt::test::run_granutherm("run " + kCase + " -o " + out.string() + " -j 1 -q " + extra);
+      gt::test::run_granutherm("run " + case_file + " -o " + out.string() + " -j 1 -q " + extra);
   EXPECT_EQ(r.code, 0) << r.output;
   return gt::io::read_json_file(out / "summary.json");
 }
@@ -132,6 +134,40 @@ TEST(FeedHeat, AdiabaticMachineStoresTheDissipatedHeat) {
       EXPECT_GT(h.at("energy_terms_J").at("screw_friction").as_double(), 0.0);
     }
   }
+}
+
+// The same with multi-sphere cylinder pellets (tests/data/cases/tiny_screw_pellets_heat.yaml): one node per
+// pellet, heated by the contacts of all its spheres; the outlet log's temperatures are the pellets'.
+TEST(FeedHeat, AdiabaticMachineWithPelletsStoresTheDissipatedHeat) {
+  fs::path out;
+  const gt::io::Json s =
+      run_ok("adiabatic_pellets",
+             "--set heat.mode=coupled --set 'heat.barrel.outer_heat_transfer_coefficient=0 W/(m^2 K)' "
+             "--set 'heat.barrel.cooling.heat_transfer_coefficient=1e-12 W/(m^2 K)'",
+             &out, kPellets);
+  EXPECT_EQ(s.at("granules").at("shape").as_string(), "cylinder");
+  EXPECT_GE(s.at("granules").at("left").as_int(), 1);
+  const auto& h = s.at("heat");
+  const double dem = h.at("dem_dissipated_total_J").as_double();
+  const double collected = h.at("dissipation_collected_J").as_double();
+  const double stored = h.at("stored_change_J").as_double() - h.at("carried_in_J").as_double() +
+                        h.at("carried_out_J").as_double();
+  EXPECT_GT(dem, 1e-3);
+  EXPECT_NEAR(collected, dem, 1e-3 * dem);
+  EXPECT_NEAR(stored, dem, 1e-3 * dem) << h.dump();
+  // the granules warmed (none below the feed temperature), and the pellets left with their temperature
+  EXPECT_GT(h.at("granule_T_max_degC").as_double(), 20.0);
+  EXPECT_GE(h.at("granule_T_min_degC").as_double(), 20.0 - 1e-9);
+  std::ifstream csv(out / "outlet_granules.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_NE(line.find("T_degC"), std::string::npos);
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_GE(std::stod(line.substr(line.rfind(',') + 1)), 20.0 - 1e-9) << line;
+  }
+  EXPECT_EQ(rows, s.at("granules").at("left").as_int());
 }
 
 TEST(FeedHeat, BridgedRunAnswersEveryRowAndItsBalancesClose) {

@@ -3,7 +3,8 @@
 // (tests/data/cases/tiny_screw.yaml, shortened): a run to T/2 continued from its end checkpoint to T
 // (feed_run.duration extended by --set) gives the answers and the outlet log of a straight run to T, bit
 // for bit; SIGTERM mid-run exits 130 with a checkpoint, and its continuation gives the straight run's
-// answers too; a checkpoint of another case is refused (exit 2) naming the key that differs.
+// answers too; a checkpoint of another case is refused (exit 2) naming the key that differs; a run with
+// multi-sphere pellets continues bit for bit too.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -38,8 +39,8 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-gt::test::Result run(const fs::path& out, const std::string& extra) {
-  return gt::test::run_granutherm("run " + kCase + " -o " + out.string() + " -j 1 -q " + extra);
+gt::test::Result run(const fs::path& out, const std::string& extra, const std::string& case_file = kCase) {
+  return gt::test::run_granutherm("run " + case_file + " -o " + out.string() + " -j 1 -q " + extra);
 }
 
 std::string text_of(const fs::path& p) {
@@ -96,6 +97,25 @@ TEST(FeedRestart, ExtendedRunContinuesBitIdentically) {
   EXPECT_GT(std::count(before.begin(), before.end(), '\n'), 1) << before;
   EXPECT_EQ(text_of(straight / "outlet_granules.csv").rfind(before, 0), 0u);
   const gt::test::Result r = run(part, kFull + " --restart " + (part / "checkpoint.bin").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_answers(straight, part, true);
+  fs::remove_all(straight), fs::remove_all(part);
+}
+
+// The same with multi-sphere pellets (tests/data/cases/tiny_screw_pellets.yaml): the rigid bodies, their
+// pending removals and the pellet ids continue bit for bit (T = 160 ms, the part run to 120 ms; pellets leave
+// from ~70 ms on).
+TEST(FeedRestart, PelletRunContinuesBitIdentically) {
+  const std::string pellets = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_pellets.yaml";
+  const std::string full = kShort + " --set 'feed_run.duration=160 ms'";
+  const std::string part_run = kShort + " --set 'feed_run.duration=120 ms'";
+  const fs::path straight = scratch("pellets_straight"), part = scratch("pellets_part");
+  ASSERT_EQ(run(straight, full, pellets).code, 0);
+  const gt::test::Result h = run(part, part_run, pellets);
+  ASSERT_EQ(h.code, 0) << h.output;
+  const std::string before = text_of(part / "outlet_granules.csv");
+  EXPECT_GT(std::count(before.begin(), before.end(), '\n'), 1) << before;
+  const gt::test::Result r = run(part, full + " --restart " + (part / "checkpoint.bin").string(), pellets);
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_answers(straight, part, true);
   fs::remove_all(straight), fs::remove_all(part);

@@ -4,15 +4,19 @@
 // screw: block-flow theory's stall); the machine's energy ledger closes over the measurement window with
 // granules inserted, pushed back by the outlet zone and removed; both power splits sum to the dissipation;
 // the torque-based and ledger-based drive powers agree; the outlet log lists every granule that left; bad
-// feed-section input is refused with the key named.
+// feed-section input is refused with the key named. The same machine with multi-sphere cylinder pellets
+// (tests/data/cases/tiny_screw_pellets.yaml) conveys and its ledger closes.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 #include "support/run_binary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <sstream>
 #include <string>
 
 #include "granutherm/io/json.hpp"
@@ -22,6 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kCase = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw.yaml";
+const std::string kPellets = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_pellets.yaml";
 
 fs::path path_of(const std::string& name) {
   return fs::temp_directory_path() / ("gt_test_feed_" + name + "_" + std::to_string(getpid()));
@@ -31,12 +36,22 @@ fs::path scratch(const std::string& name) {
   return path_of(name);
 }
 
-gt::io::Json run_ok(const std::string& name, const std::string& extra = "") {
+gt::io::Json run_ok(const std::string& name, const std::string& extra = "",
+                    const std::string& case_file = kCase) {
   const fs::path out = scratch(name);
   const gt::test::Result r =
-      gt::test::run_granutherm("run " + kCase + " -o " + out.string() + " -j 1 -q " + extra);
+      gt::test::run_granutherm("run " + case_file + " -o " + out.string() + " -j 1 -q " + extra);
   EXPECT_EQ(r.code, 0) << r.output;
   return gt::io::read_json_file(out / "summary.json");
+}
+
+int outlet_rows(const std::string& name) {
+  std::ifstream csv(path_of(name) / "outlet_granules.csv");
+  EXPECT_TRUE(csv.good());
+  std::string line;
+  int rows = -1;  // header
+  while (std::getline(csv, line)) ++rows;
+  return rows;
 }
 
 double sum_of(const gt::io::Json& o) {
@@ -75,12 +90,7 @@ TEST(FeedRun, ConveysWithBarrelFrictionAndNotWithoutItLedgerCloses) {
               0.01 * s.at("drive_power_W").as_double());
 
   // The outlet log: one row per granule that left.
-  std::ifstream csv(path_of("friction") / "outlet_granules.csv");
-  ASSERT_TRUE(csv.good());
-  std::string line;
-  int rows = -1;  // header
-  while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, s.at("granules").at("left").as_int());
+  EXPECT_EQ(outlet_rows("friction"), s.at("granules").at("left").as_int());
 
   // Frictionless barrel (and hopper and end plate: the same material pair): nothing conveys.
   const gt::io::Json f = run_ok("frictionless", "--set 'interactions[1].sliding_friction=0'");
@@ -100,7 +110,57 @@ TEST(FeedRun, BadFeedInputIsRefusedWithTheKey) {
   refused("--set outlet.zone_length='40 mm'", "outlet.zone_length");
   refused("--set hopper.fill_level='20 mm'", "hopper.fill_level");
   refused("--set feed_run.measure_after='1 s'", "feed_run.measure_after");
-  refused("--set granules.shape=cylinder --set granules.length_ratio=1", "granules.shape");
+  // pellets: the clearance against the smallest sphere of the template (elliptical, a/b 1.5: 1.3 mm at the
+  // tips, where the 1.9 mm spheres would pass)
+  refused(
+      "--set granules.shape=elliptical_cylinder --set granules.aspect_ratio=1.5 --set "
+      "granules.length_ratio=1 "
+      "--set 'screw.flight_clearance=1.6 mm'",
+      "smallest sphere of a pellet");
+}
+
+// Multi-sphere cylinder pellets (L/D 1) in the same machine (tests/data/cases/tiny_screw_pellets.yaml):
+// inserted (initial fill, flood feed) as rigid bodies, pushed back by the outlet zone by their centre of
+// mass, removed whole when it passes the outlet plane; it conveys, the ledger closes, the outlet log has
+// one row per pellet (its first sphere's id, the body's mass), the fill counts pellets.
+TEST(FeedRun, PelletsConveyAndTheLedgerCloses) {
+  const gt::io::Json s = run_ok("pellets", "", kPellets);
+  const auto& g = s.at("granules");
+  EXPECT_EQ(g.at("shape").as_string(), "cylinder");
+  const auto n = g.at("spheres_per_granule").as_int();
+  EXPECT_GE(n, 2);
+  EXPECT_GT(g.at("initial_fill").as_int(), 0);
+  EXPECT_GT(g.at("inserted").as_int(), 0);
+  EXPECT_GE(g.at("left").as_int(), 1);
+  EXPECT_GT(s.at("throughput_kg_per_h").as_double(), 0.0);
+  const auto& l = s.at("energy_ledger_J");
+  EXPECT_LT(std::abs(l.at("residual_rel").as_double()), 1e-3) << l.dump();
+  EXPECT_GT(s.at("feed_section").at("outlet_zone_force_mean_N").as_double(), 0.0);
+  const double window = s.at("feed_section").at("window_s").as_double();
+  const double diss = l.at("dissipated").as_double() / window;
+  EXPECT_NEAR(sum_of(s.at("power_by_partner_W")), diss, 1e-9 * std::abs(diss) + 1e-12);
+  // solid fraction of pellets (template volume), not of their spheres: a loose channel, below 0.7
+  double phi_max = 0.0;
+  for (const auto& seg : s.at("feed_section").at("segments").as_array())
+    phi_max = std::max(phi_max, seg.at("solid_fraction").as_double());
+  EXPECT_GT(phi_max, 0.05);
+  EXPECT_LT(phi_max, 0.7);
+
+  // The outlet log: one row per pellet that left, keyed by its first sphere's id, with the body's mass
+  // (rho pi d^2 L / 4, d = L = 4 mm within the +-5 % size limits).
+  EXPECT_EQ(outlet_rows("pellets"), g.at("left").as_int());
+  std::ifstream csv(path_of("pellets") / "outlet_granules.csv");
+  std::string line;
+  std::getline(csv, line);
+  const double m_mean = 1150.0 * std::numbers::pi * 0.004 * 0.004 * 0.004 / 4.0;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string id, mass;
+    std::getline(ss, id, ',');
+    std::getline(ss, mass, ',');
+    EXPECT_EQ(std::stoll(id) % n, 0) << line;
+    EXPECT_NEAR(std::stod(mass), m_mean, 0.16 * m_mean) << line;
+  }
 }
 
 // A fresh run into a folder with an earlier run's answers removes them first: a run that then fails

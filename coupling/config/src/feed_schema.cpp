@@ -6,9 +6,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "granutherm/config/case.hpp"
 #include "granutherm/config/case_schema.hpp"
+#include "granutherm/dem/clump.hpp"
 
 namespace gt::config {
 
@@ -25,7 +28,8 @@ std::shared_ptr<Schema> screw_section() {
   s->quantity("flight_width", u::kLength, positive(), "mm",
               "flight width e, normal to the flight at the tip");
   s->quantity("flight_clearance", u::kLength, positive(), "mm",
-              "radial clearance between flight tip and bore; below the smallest granule radius");
+              "radial clearance between flight tip and bore; below the smallest granule radius (pellets: of "
+              "their smallest sphere)");
   s->quantity("flight_edge_radius", u::kLength, non_negative(), "mm", "rounding of the flank-tip edges");
   s->quantity("root_fillet_radius", u::kLength, non_negative(), "mm", "fillet between flank and root");
   s->quantity("speed", u::kAngularVelocity, positive(), "rpm", "screw speed N");
@@ -151,6 +155,29 @@ void require_material_pair(const ResolvedCase& c, const std::string& key) {
   if (!has_pair(c, g, c.text(key)))
     c.fail(key, fmt::format("the pair [{}, {}] is missing under 'interactions'", g, c.text(key)));
 }
+// The smallest sphere radius of the granule template over half its diameter (1 for spheres); the template
+// as gt::coupling::read_granule_template builds it.
+double smallest_sphere_fraction(const ResolvedCase& c) {
+  const std::string& shape = c.text("granules.shape");
+  if (shape == "sphere") return 1.0;
+  const double d = c.si("granules.diameter");
+  const int n = c.has("granules.sphere_count") ? static_cast<int>(c.integer("granules.sphere_count")) : 0;
+  std::vector<double> r;
+  if (shape == "cylinder") {
+    r = dem::cylinder_template(d, c.si("granules.length_ratio") * d, n,
+                               c.si("numerics.multisphere.volume_tolerance"))
+            .radius;
+  } else if (shape == "elliptical_cylinder") {
+    r = dem::elliptical_cylinder_template(d, c.si("granules.aspect_ratio"), c.si("granules.length_ratio") * d,
+                                          n, c.si("numerics.multisphere.envelope_tolerance"))
+            .radius;
+  } else {  // clump: [x, y, z, r, ...] in units of the diameter
+    const auto& v = c.list("granules.clump_spheres");
+    for (size_t k = 3; k < v.size(); k += 4) r.push_back(v[k] * d);
+  }
+  if (r.empty()) return 1.0;
+  return *std::min_element(r.begin(), r.end()) / (0.5 * d);
+}
 }  // namespace
 
 void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
@@ -178,8 +205,6 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
     if (!(c.si("feed_run.measure_after") < c.si("feed_run.duration")))
       c.fail("feed_run.measure_after",
              fmt::format("must be before the end of the run ({:g} s)", c.si("feed_run.duration")));
-    if (c.text("granules.shape") != "sphere")
-      c.fail("granules.shape", "the feed-section run simulates spherical granules only (for now)");
     if (c.has_section("shear_bed")) c.fail("feed_run", "a case is either a shear bed or a feed section");
   }
   require_yield_strengths(c, {c.text("screw.material"), c.text("barrel.material")});
@@ -188,11 +213,13 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
     c.fail("screw.channel_depth", fmt::format("must be less than D/2 = {:g} mm", 0.5e3 * D));
   if (!(c.si("screw.flight_width") < c.si("screw.lead")))
     c.fail("screw.flight_width", "must be less than the lead");
-  // Granules must not wedge into the clearance (PHYSICS.md §4.1).
-  const double r_min = 0.5 * c.si("granules.diameter") * (1.0 - c.si("granules.diameter_limit"));
+  // Granules must not wedge into the clearance (PHYSICS.md §4.1): pellets by their smallest sphere.
+  const double r_min =
+      0.5 * c.si("granules.diameter") * (1.0 - c.si("granules.diameter_limit")) * smallest_sphere_fraction(c);
   if (!(c.si("screw.flight_clearance") < r_min))
     c.fail("screw.flight_clearance",
-           fmt::format("must be smaller than the smallest granule radius ({:.4g} mm)", r_min * 1e3));
+           fmt::format("must be smaller than the smallest granule radius ({:.4g} mm{})", r_min * 1e3,
+                       c.text("granules.shape") == "sphere" ? "" : ", the smallest sphere of a pellet"));
   if (c.has_section("barrel.grooves")) {
     if (c.text("barrel.grooves.kind") == "helical" && !c.has("barrel.grooves.lead"))
       c.fail("barrel.grooves", "helical grooves need `lead`");

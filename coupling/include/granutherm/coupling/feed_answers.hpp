@@ -47,6 +47,8 @@ struct FeedAnswerSetup {
   double annulus = 0.0;        ///< the channel's cross-section (flight subtracted) [m^2]
   double binned_window = 0.0;  ///< feed_run.duration - feed_run.measure_after: the stationarity bins' window
   size_t bins = 0;             ///< numerics.feed.stationarity_bins
+  const char* shape = "sphere";  ///< granules.shape
+  int spheres_per_granule = 1;   ///< ids per granule (pellets: one per sphere)
 };
 
 /// The summary.json keys of the run; `loop_wall_s`: the wall time of the (timed) loop. Before the

@@ -14,7 +14,8 @@
 //   3. the network advances over the window (CVODES; sources = collected energy / window length);
 //   4. the thermocouples read the barrel field (with their sensor lag).
 // Granules carry their temperature: inserted granules start at the feed temperature, removed ones
-// leave with theirs (and their enthalpy is booked as carried out by the network).
+// leave with theirs (and their enthalpy is booked as carried out by the network). A multi-sphere pellet
+// is one node (keyed by its first sphere's id); each of its spheres' contacts heats and conducts into it.
 // During the measurement window it also gathers, per barrel slice, what the bridge to the thermal steady
 // state needs (heat_bridge.hpp): granule and wall heat sources, time-averaged conductances, hold-up.
 #pragma once
@@ -64,8 +65,11 @@ class FeedHeat {
   ~FeedHeat();
 
   /// A granule joins: the initial fill at the initial temperature, the hopper's at the feed temperature.
-  void add_granule(long long id, double mass, bool from_feed);
-  /// A granule leaves; its temperature [K], with the heat collected for it in the current window.
+  /// A pellet of n spheres (ids id .. id + n - 1) is one node, keyed by its first sphere's id: the contacts
+  /// of any of its spheres map to it.
+  void add_granule(long long id, double mass, bool from_feed, int spheres = 1);
+  /// A granule leaves (a pellet: by its first sphere's id); its temperature [K], with the heat collected
+  /// for it in the current window.
   double remove_granule(long long id);
 
   /// Step 1: books every contact's dissipation since the last reset (the caller resets it after).
@@ -78,10 +82,10 @@ class FeedHeat {
   double interval_s() const { return interval_; }
   double feed_temperature_K() const { return T_feed_; }
   double initial_temperature_K() const { return T_init_; }
-  /// Temperature [K] per sphere index of `sys` (for frames).
+  /// Temperature [K] per sphere index of `sys` (for frames): a pellet's spheres carry its temperature.
   std::vector<double> sphere_temperatures(const dem::System& sys) const;
-  double granule_temperature_K(long long id) const;
-  double mean_granule_temperature_K() const;  ///< mass-weighted over the granules in the machine
+  double granule_temperature_K(long long id) const;  ///< by any of its spheres' ids
+  double mean_granule_temperature_K() const;         ///< mass-weighted over the granules in the machine
   const thermal::EnthalpyCurve& granule_curve() const { return net_.curve(granule_curve_); }
 
   thermal::ThermalNetwork& network() { return net_; }
@@ -127,6 +131,8 @@ class FeedHeat {
   std::vector<thermal::ThermocouplePair> pairs_;
   std::vector<thermal::NodeId> node_;                       // by granule id (kNoNode: not in the machine)
   std::vector<double> mass_;                                // by granule id
+  std::vector<int> spheres_;                                // by granule id: its spheres
+  std::vector<long long> owner_;                            // by sphere id: its granule's id
   std::vector<double> pending_J_;                           // collected heat by node, not yet applied
   std::vector<double> pending_barrel_J_, pending_screw_J_;  // by slice
   double collected_ = 0.0, t_ = 0.0, left_with_pending_J_ = 0.0;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "granutherm/coupling/feed_state.hpp"
+#include "granutherm/dem/clump.hpp"
 #include "granutherm/dem/geometry/screw_geometry.hpp"
 #include "granutherm/dem/packing.hpp"
 #include "granutherm/dem/system.hpp"
@@ -16,13 +17,20 @@ class FeedHeat;  // feed_heat.hpp
 
 /// Where the granules come from: their material, their diameters (normal about `d_mean` with `sd`,
 /// truncated to [d_min, d_max] by rejection) and the run's samplers (`sizes`: diameters, `places`:
-/// positions), which a checkpoint holds.
+/// positions and orientations), which a checkpoint holds. Pellets (multi-sphere rigid bodies): `pellet`
+/// is their template, built for d_mean, scaled by d / d_mean; `density` gives their mass. nullptr: spheres.
 struct GranuleSource {
   int material = -1;
   double d_mean = 0.0, sd = 0.0, d_min = 0.0, d_max = 0.0;
   dem::NormalSampler& sizes;
   dem::NormalSampler& places;
+  const dem::ClumpTemplate* pellet = nullptr;
+  double density = 0.0;
   double next_diameter();
+  /// The largest granule's extent: d_max for spheres, the diameter of a pellet's bounding sphere at d_max.
+  double extent_max() const;
+  /// Spheres per granule (1 for spheres); a granule takes as many ids, the first being its own.
+  int spheres_per_granule() const;
 };
 
 /// The channel that the initial fill fills: between root and bore, from the closed end to the outlet plane.
@@ -33,7 +41,8 @@ struct FillChannel {
 
 /// Initial fill: random sequential addition in the channel (no overlap, clear of every wall), up to a
 /// solid fraction of 0.45 or until 100 tries per granule have been spent (about 0.3 is reached); a loose
-/// start that the pressure compacts. The granules count as prefilled (entered < 0).
+/// start that the pressure compacts. The granules count as prefilled (entered < 0). Pellets: at random
+/// orientations, free of each other by their bounding spheres, each of their spheres clear of every wall.
 void fill_channel(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const FillChannel& ch,
                   GranuleSource& src, FeedState& st, FeedHeat* heat);
 
@@ -48,7 +57,8 @@ struct HopperLayer {
 HopperLayer hopper_layer(double bore_radius, double fill_level, double half_width, double length,
                          double d_max);
 
-/// Flood feed: granules at rest in a layer under the fill level, wherever they do not overlap.
+/// Flood feed: granules at rest in a layer under the fill level, wherever they do not overlap (pellets: at
+/// random orientations, their bounding spheres free of every sphere near the layer and of each other).
 void flood_feed(dem::System& sys, const HopperLayer& layer, GranuleSource& src, FeedState& st,
                 FeedHeat* heat);
 

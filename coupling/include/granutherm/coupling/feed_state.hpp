@@ -14,7 +14,7 @@ namespace gt::coupling {
 
 // One granule that left through the outlet.
 struct Departure {
-  long long id;
+  long long id;  // a pellet's: its first sphere's
   double mass_kg, time_s, x, y, z, entered_s;
   bool prefilled;
   double T_K;  // temperature on leaving (heat), NaN without heat
@@ -30,8 +30,9 @@ enum Cls { kGranule, kBarrel, kRoot, kFlight, kEndPlate, kHopper, kNumCls };
 // write_state/read_state in feed_checkpoint.cpp (and kFeedVersion bumped).
 struct FeedState {
   double next_frame = 0.0, next_series = 0.0, next_sample = 0.0, next_insert = 0.0, next_checkpoint = 0.0;
-  long long next_id = 0, prefilled = 0, inserted = 0;
-  std::vector<double> entered;  // by id: insertion time, < 0 for granules of the initial fill
+  long long next_id = 0, prefilled = 0,
+            inserted = 0;       // ids are sphere ids; prefilled: next_id after the fill
+  std::vector<double> entered;  // by sphere id: insertion time, < 0 for granules of the initial fill
   std::vector<Departure> departed;
   long long left_total = 0;
   bool measuring = false;
@@ -52,5 +53,14 @@ struct FeedState {
   double mass_left_window = 0.0;
   double particle_steps = 0.0;  // DEM cost
 };
+
+/// Granules in the machine: free spheres and rigid bodies (pellets).
+inline long long granules_in(const dem::System& sys) {
+  const dem::RigidBodies& b = sys.bodies();
+  if (b.empty()) return static_cast<long long>(sys.particles().size());
+  long long body_spheres = 0;
+  for (int k = 0; k < b.size(); ++k) body_spheres += b.sphere_count(k);
+  return static_cast<long long>(sys.particles().size()) - body_spheres + b.size();
+}
 
 }  // namespace gt::coupling

@@ -87,9 +87,10 @@ class RigidBodies {
 
   /// First half kick, drift, free rotation; sets the body spheres' x, v (mid-step), omega.
   void kick_drift(Particles& p, double dt, const double* periodic_length);
-  /// Reduces the body spheres' forces/torques (contacts only) to the bodies, adds m g, second half kick
-  /// (half_dt = 0: forces only), sets the spheres' v, omega; returns the body energies.
-  BodyEnergies finish(Particles& p, double half_dt, Vec3 g);
+  /// Reduces the body spheres' forces/torques (contacts only) to the bodies, adds m g and, with `zone`, the
+  /// outlet zone's axial force at the centre of mass (held in the zone_force of the body's first sphere),
+  /// second half kick (half_dt = 0: forces only), sets the spheres' v, omega; returns the body energies.
+  BodyEnergies finish(Particles& p, double half_dt, Vec3 g, bool zone = false);
   /// Maps sphere ids to current indices (after every neighbor rebuild).
   void reindex(const Particles& p);
 

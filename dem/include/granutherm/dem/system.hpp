@@ -101,7 +101,8 @@ struct Particles {
   /// free sphere. Body spheres carry the body's mass (contact damping) and 1/I_min (rolling limiter);
   /// force/torque hold their contacts only.
   std::vector<int> body;
-  /// Axial force of the outlet zone on the sphere in the last step (System::set_outlet_zone) [N].
+  /// Axial force of the outlet zone on the sphere in the last step (System::set_outlet_zone) [N]; for a
+  /// rigid body the force on the whole body (at its centre of mass), on its first sphere, 0 on the others.
   std::vector<double> zone_force;
   size_t size() const { return id.size(); }
 };
@@ -157,14 +158,15 @@ struct ContactRecord {
 };
 
 /// Outlet back pressure as a body-force zone (PHYSICS.md §4.4, option 2; the seed's EDEM force field): the
-/// free spheres whose centre lies in z_begin <= z < z_end share the axial force force_z in proportion to
-/// their mass (a body force), as a compacted plug under the outlet pressure would. Two limits keep it from
-/// throwing loose granules upstream, which a pressure cannot do:
+/// free spheres whose centre lies in z_begin <= z < z_end, and the rigid bodies whose centre of mass lies
+/// there, share the axial force force_z in proportion to their mass (a body force), as a compacted plug
+/// under the outlet pressure would. A body's share acts at its centre of mass (no torque). Two limits keep it
+/// from throwing loose granules upstream, which a pressure cannot do:
 ///   - a zone holding less than mass_full gets force_z M / mass_full (the body force per unit mass never
 ///     exceeds force_z / mass_full); mass_full = 0: no limit;
 ///   - a granule moving upstream (against force_z) gets the force scaled by 1 - |v_z| / release_speed,
-///     none beyond release_speed (release_speed = 0: no limit).
-/// Rigid bodies are not acted on.
+///     none beyond release_speed (release_speed = 0: no limit); for a body, v_z of its centre of mass.
+/// Its work (the trapezoid over the step, with the mid-step velocity) is booked in ledger().zone_work.
 struct OutletZone {
   double z_begin = 0.0, z_end = 0.0;  ///< [m]
   double force_z = 0.0;               ///< full axial force on the granules in the zone [N] (< 0: back)
@@ -264,7 +266,7 @@ class System {
   void remove_body(int b);
   void set_outlet_zone(const OutletZone& z) { zone_ = z; }
   const OutletZone& outlet_zone() const { return zone_; }
-  /// Number of spheres in the outlet zone in the last step.
+  /// Number of granules (free spheres and rigid bodies) in the outlet zone in the last step.
   long long spheres_in_outlet_zone() const { return zone_count_; }
   /// Axial force the zone applied in the last step [N] (force_z, or less where its limits acted).
   double outlet_zone_force() const { return zone_applied_; }
