@@ -58,8 +58,12 @@ void print_feed_heat(const io::Json& s) {
   if (s.contains("barrel_heat_flow_thermocouples_W"))
     fmt::print(" (implied by the thermocouple pairs: {:.4g} W)",
                s.at("barrel_heat_flow_thermocouples_W").as_double());
-  fmt::print("\n  granule outlet T          {:.4g} degC (feed {:.4g} degC)\n",
-             s.at("granule_outlet_T_mean_degC").as_double(), s.at("granule_feed_T_degC").as_double());
+  if (s.contains("granule_outlet_T_mean_degC"))
+    fmt::print("\n  granule outlet T          {:.4g} degC (feed {:.4g} degC)\n",
+               s.at("granule_outlet_T_mean_degC").as_double(), s.at("granule_feed_T_degC").as_double());
+  else
+    fmt::print("\n  granule outlet T          - (no granule left; feed {:.4g} degC)\n",
+               s.at("granule_feed_T_degC").as_double());
   if (s.contains("water_bath")) {
     const auto& w = s.at("water_bath");
     fmt::print(
