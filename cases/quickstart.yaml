@@ -13,11 +13,11 @@
 # Why it conveys: barrel friction 0.4 against a screw at 0.1 (the ends of the seed's external range):
 # block-flow theory says this smooth bore can build 36 bar over 2 D (`granutherm check` prints the stall
 # check); with equal frictions it stalls (docs/blockflow.md).
-# What to expect (about 3 minutes on one core; 850 granules, 7e8 particle-steps): throughput about 14 kg/h
-# (stationary), torque about 5.7 N m, drive power about 180 W, specific drive power about 47 J/g, the
+# What to expect (about 3 minutes on one core; 850 granules, 7e8 particle-steps): throughput about 13-14 kg/h
+# (stationary), torque about 5.3-5.7 N m, drive power about 165-180 W, specific drive power about 44-47 J/g, the
 # energy ledger closed to about 1e-6 of the drive work. Heat (bridged to the steady state after about 6 min
-# of operation): granules leave at about 33 degC (fed at 20), the barrel takes about 67 W through the bore
-# (its friction share; the pairs of thermocouples imply about 78 W, see validation/report/thermocouples.md),
+# of operation): granules leave at about 32 degC (fed at 20), the barrel takes about 64 W through the bore
+# (its friction share; the pairs of thermocouples imply about 74 W, see validation/report/thermocouples.md),
 # thermocouples read 21-26 degC, the bath of 36 s in 5 L rises by about 0.13 K, and the enthalpy balance
 # closes to about 0.2 % of the drive power. The outlet zone applies only the part of the set
 # back pressure that its fill carries (printed as "outlet zone mean force ... of the set ..."; here about
