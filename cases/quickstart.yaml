@@ -18,10 +18,10 @@
 # energy ledger closed to about 1e-6 of the drive work. Heat (bridged to the steady state after about 6 min
 # of operation): granules leave at about 32 degC (fed at 20), the barrel takes about 64 W through the bore
 # (its friction share; the pairs of thermocouples imply about 74 W, see validation/report/thermocouples.md),
-# thermocouples read 21-26 degC, the bath of 36 s in 5 L rises by about 0.13 K, and the enthalpy balance
-# closes to about 0.2 % of the drive power. The outlet zone applies only the part of the set
+# thermocouples read 21-26 degC, the bath of 36 s in 5 L rises by about 0.12 K, and the enthalpy balance
+# closes to well under 1 % of the drive power (0.02 % measured). The outlet zone applies only the part of the set
 # back pressure that its fill carries (printed as "outlet zone mean force ... of the set ..."; here about
-# 58 %, i.e. about 21 bar): 4 mm granules in a 5.5 mm channel pack far below the bulk value (about 0.45
+# 55 %, i.e. about 20 bar): 4 mm granules in a 5.5 mm channel pack far below the bulk value (about 0.45
 # upstream, less in the zone). Asking for the full force at a lower fill (zone_full_solid_fraction 0.3)
 # drives the hysteretic PA6 contacts (K1 = 5 R* Y, Y = 70 MPa) in the force chains past the overlap guard
 # of 30 % of the radius: the run stops with that diagnosis.
