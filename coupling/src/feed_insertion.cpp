@@ -31,6 +31,52 @@ int GranuleSource::spheres_per_granule() const {
 
 namespace {
 
+// Cells of the channel's bounding box for random sequential addition: is a sphere of radius r at x clear
+// (by `gap`) of every sphere placed so far?
+class FillGrid {
+ public:
+  FillGrid(double bore_radius, double z_out, double cell) : Rb_(bore_radius), cell_(cell) {
+    ncz_ = static_cast<int>(std::ceil(z_out / cell)) + 1;
+    ncx_ = static_cast<int>(std::ceil(2 * bore_radius / cell)) + 1;
+    grid_.resize(static_cast<size_t>(ncz_ * ncx_ * ncx_));
+  }
+  bool is_free(const dem::Vec3& x, double r, double gap) const {
+    int ci, cj, ck;
+    cell_of(x, ci, cj, ck);
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int ii = ci + di, jj = cj + dj, kk = ck + dk;
+          if (ii < 0 || jj < 0 || kk < 0 || ii >= ncx_ || jj >= ncx_ || kk >= ncz_) continue;
+          for (int q : grid_[index(ii, jj, kk)]) {
+            const dem::Vec3 d = x - pos_[q];
+            const double rs = r + rad_[q] + gap;
+            if (dot(d, d) < rs * rs) return false;
+          }
+        }
+    return true;
+  }
+  void add(const dem::Vec3& x, double r) {
+    int ci, cj, ck;
+    cell_of(x, ci, cj, ck);
+    grid_[index(ci, cj, ck)].push_back(static_cast<int>(pos_.size()));
+    pos_.push_back(x), rad_.push_back(r);
+  }
+
+ private:
+  void cell_of(const dem::Vec3& x, int& i, int& j, int& k) const {
+    i = std::clamp(static_cast<int>((x.x + Rb_) / cell_), 0, ncx_ - 1);
+    j = std::clamp(static_cast<int>((x.y + Rb_) / cell_), 0, ncx_ - 1);
+    k = std::clamp(static_cast<int>(x.z / cell_), 0, ncz_ - 1);
+  }
+  size_t index(int i, int j, int k) const { return static_cast<size_t>((k * ncx_ + j) * ncx_ + i); }
+  double Rb_, cell_;
+  int ncz_ = 0, ncx_ = 0;
+  std::vector<std::vector<int>> grid_;
+  std::vector<dem::Vec3> pos_;
+  std::vector<double> rad_;
+};
+
 // A pellet of diameter d: its body shape and its bounding radius.
 struct Pellet {
   dem::BodyShape shape;
@@ -68,17 +114,7 @@ void fill_channel_pellets(dem::System& sys, const dem::ScrewBarrelGeometry& geo,
   const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
   const double d_max = src.d_max;
   dem::NormalSampler& places = src.places;
-  const double cell = src.extent_max();
-  const int ncz = static_cast<int>(std::ceil(z_out / cell)) + 1,
-            ncx = static_cast<int>(std::ceil(2 * Rb / cell)) + 1;
-  std::vector<std::vector<int>> grid(static_cast<size_t>(ncz * ncx * ncx));
-  std::vector<dem::Vec3> pos;
-  std::vector<double> rad;  // bounding radii
-  auto cell_of = [&](const dem::Vec3& x, int& i, int& j, int& k) {
-    i = std::clamp(static_cast<int>((x.x + Rb) / cell), 0, ncx - 1);
-    j = std::clamp(static_cast<int>((x.y + Rb) / cell), 0, ncx - 1);
-    k = std::clamp(static_cast<int>(x.z / cell), 0, ncz - 1);
-  };
+  FillGrid grid(Rb, z_out, src.extent_max());  // of bounding spheres
   const double target = 0.45 * ch.area * z_out;
   const long long tries = static_cast<long long>(100.0 * target / src.pellet->volume);
   double volume = 0.0;
@@ -90,23 +126,7 @@ void fill_channel_pellets(dem::System& sys, const dem::ScrewBarrelGeometry& geo,
     const double th = 2 * kPi * places.uniform();
     const dem::Vec3 x{rho * std::cos(th), rho * std::sin(th), r + (z_out - 2 * r) * places.uniform()};
     const dem::Quat q = random_orientation(places);
-    int ci, cj, ck;
-    cell_of(x, ci, cj, ck);
-    bool free = true;
-    for (int dk = -1; dk <= 1 && free; ++dk)
-      for (int dj = -1; dj <= 1 && free; ++dj)
-        for (int di = -1; di <= 1 && free; ++di) {
-          const int ii = ci + di, jj = cj + dj, kk = ck + dk;
-          if (ii < 0 || jj < 0 || kk < 0 || ii >= ncx || jj >= ncx || kk >= ncz) continue;
-          for (int o : grid[static_cast<size_t>((kk * ncx + jj) * ncx + ii)]) {
-            const dem::Vec3 d = x - pos[o];
-            const double rs = r + rad[o] + 0.01 * d_max;
-            if (dot(d, d) < rs * rs) {
-              free = false;
-              break;
-            }
-          }
-        }
+    bool free = grid.is_free(x, r, 0.01 * d_max);
     // every sphere clear of root and bore, and of the flight and the end plate (a geometry query each)
     for (size_t k = 0; k < pl.shape.offset.size() && free; ++k) {
       const dem::Vec3 xs = x + dem::rotate(q, pl.shape.offset[k]);
@@ -118,8 +138,7 @@ void fill_channel_pellets(dem::System& sys, const dem::ScrewBarrelGeometry& geo,
       free = wc.size == 0;
     }
     if (!free) continue;
-    grid[static_cast<size_t>((ck * ncx + cj) * ncx + ci)].push_back(static_cast<int>(pos.size()));
-    pos.push_back(x), rad.push_back(r);
+    grid.add(x, r);
     volume += pl.volume;
     add_pellet(sys, pl, x, q, src, st, heat, false);
     pl = next_pellet(src);
@@ -164,17 +183,7 @@ void fill_channel(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const F
   const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
   const double d_mean = src.d_mean, d_max = src.d_max;
   dem::NormalSampler& places = src.places;
-  const double cell = d_max;
-  const int ncz = static_cast<int>(std::ceil(z_out / cell)) + 1,
-            ncx = static_cast<int>(std::ceil(2 * Rb / cell)) + 1;
-  std::vector<std::vector<int>> grid(static_cast<size_t>(ncz * ncx * ncx));
-  std::vector<dem::Vec3> pos;
-  std::vector<double> rad;
-  auto cell_of = [&](const dem::Vec3& x, int& i, int& j, int& k) {
-    i = std::clamp(static_cast<int>((x.x + Rb) / cell), 0, ncx - 1);
-    j = std::clamp(static_cast<int>((x.y + Rb) / cell), 0, ncx - 1);
-    k = std::clamp(static_cast<int>(x.z / cell), 0, ncz - 1);
-  };
+  FillGrid grid(Rb, z_out, d_max);
   double volume = 0.0, target = 0.0;
   target = 0.45 * ch.area * z_out;
   const double vg = kPi / 6.0 * d_mean * d_mean * d_mean;
@@ -186,29 +195,11 @@ void fill_channel(dem::System& sys, const dem::ScrewBarrelGeometry& geo, const F
     const double th = 2 * kPi * places.uniform();
     const dem::Vec3 x{rho * std::cos(th), rho * std::sin(th), r + (z_out - 2 * r) * places.uniform()};
     if (rho + r > Rb - 0.01 * d_max || rho - r < Rs + 0.01 * d_max) continue;
-    int ci, cj, ck;
-    cell_of(x, ci, cj, ck);
-    bool free = true;
-    for (int dk = -1; dk <= 1 && free; ++dk)
-      for (int dj = -1; dj <= 1 && free; ++dj)
-        for (int di = -1; di <= 1 && free; ++di) {
-          const int ii = ci + di, jj = cj + dj, kk = ck + dk;
-          if (ii < 0 || jj < 0 || kk < 0 || ii >= ncx || jj >= ncx || kk >= ncz) continue;
-          for (int q : grid[static_cast<size_t>((kk * ncx + jj) * ncx + ii)]) {
-            const dem::Vec3 d = x - pos[q];
-            const double rs = r + rad[q] + 0.01 * d_max;
-            if (dot(d, d) < rs * rs) {
-              free = false;
-              break;
-            }
-          }
-        }
-    if (!free) continue;
+    if (!grid.is_free(x, r, 0.01 * d_max)) continue;
     wc.clear();
     geo.query({x.x, x.y, x.z}, r, 0.0, wc, 0.02 * d_max);
     if (wc.size > 0) continue;  // too close to the flight or the end plate
-    grid[static_cast<size_t>((ck * ncx + cj) * ncx + ci)].push_back(static_cast<int>(pos.size()));
-    pos.push_back(x), rad.push_back(r);
+    grid.add(x, r);
     volume += 4.0 / 3.0 * kPi * r * r * r;
     const int i = sys.add_particle(st.next_id++, src.material, r, x);
     if (heat) heat->add_granule(st.next_id - 1, sys.particles().mass[i], false);
