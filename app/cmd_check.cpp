@@ -38,8 +38,11 @@ void print_granules(const config::ResolvedCase& c) {
   const double r_min =
       *std::min_element(t.radius.begin(), t.radius.end()) * (1.0 - c.si("granules.diameter_limit"));
   const auto model = coupling::read_contact_model(c);
-  const dem::TimeStepInfo ts =
-      dem::compute_time_step(mats.table, {g}, walls, r_min, model, c.si("numerics.dem.time_step_fraction"));
+  // a feed section: the run's own step (every wall material it adds: barrel, screw, end plate, hopper)
+  const dem::TimeStepInfo ts = c.has_section("screw") && c.has_section("hopper")
+                                   ? coupling::feed_time_step(c).step
+                                   : dem::compute_time_step(mats.table, {g}, walls, r_min, model,
+                                                            c.si("numerics.dem.time_step_fraction"));
   fmt::print("\ngranule template ({}, at the mean diameter {:.4g} mm)\n",
              dem::ClumpTemplate::kind_name(t.kind), t.reference_diameter * 1e3);
   if (t.kind != dem::ClumpTemplate::Kind::sphere) {
@@ -141,12 +144,7 @@ void print_feed(const config::ResolvedCase& c) {
     const double hopper = 2.0 * (0.5 * g.screw.diameter_m) * std::sin(g.hopper.half_angle_rad) *
                           g.hopper.z_end_m * c.si("hopper.fill_level");
     const double n = 0.55 * (d.channel_area_m2 * g.screw.z_end_m + hopper) / vg;
-    const auto mats = coupling::read_dem_materials(c);
-    const double dmin = dg * (1.0 - c.si("granules.diameter_limit"));
-    const dem::TimeStepInfo ts = dem::compute_time_step(
-        mats.table, {mats.at(c.text("granules.material"))},
-        {mats.at(c.text("barrel.material")), mats.at(c.text("screw.material"))}, 0.5 * dmin,
-        coupling::read_contact_model(c), c.si("numerics.dem.time_step_fraction"));
+    const dem::TimeStepInfo ts = coupling::feed_time_step(c).step;
     const double steps = c.si("feed_run.duration") / ts.chosen_s;
     const double rev = 2.0 * std::numbers::pi / c.si("screw.speed");
     fmt::print(

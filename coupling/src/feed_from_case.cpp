@@ -3,7 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <numbers>
+
+#include "granutherm/coupling/dem_from_case.hpp"
 
 namespace gt::coupling {
 
@@ -18,6 +21,32 @@ double pair_friction(const config::ResolvedCase& c, const std::string& a, const 
   c.fail("interactions", fmt::format("the pair [{}, {}] is missing", a, b));
 }
 }  // namespace
+
+FeedWallMaterials read_feed_wall_materials(const config::ResolvedCase& c) {
+  const DemMaterials mats = read_dem_materials(c);
+  FeedWallMaterials w;
+  w.barrel = mats.at(c.text("barrel.material"));
+  w.screw = mats.at(c.text("screw.material"));
+  w.end_plate = c.has("barrel.end_plate_material") ? mats.at(c.text("barrel.end_plate_material")) : w.barrel;
+  w.hopper = mats.at(c.text("hopper.material"));
+  return w;
+}
+
+FeedTimeStep feed_time_step(const config::ResolvedCase& c) {
+  const DemMaterials mats = read_dem_materials(c);
+  const FeedWallMaterials w = read_feed_wall_materials(c);
+  const dem::ClumpTemplate tmpl = read_granule_template(c);
+  // the template is at the mean diameter; the smallest granule scales it by 1 - diameter_limit
+  const double d_min = c.si("granules.diameter") * (1.0 - c.si("granules.diameter_limit"));
+  const double r_small = 0.5 * d_min * *std::min_element(tmpl.radius.begin(), tmpl.radius.end()) /
+                         (0.5 * tmpl.reference_diameter);
+  FeedTimeStep f;
+  f.smallest_radius_m = r_small;
+  f.step = dem::compute_time_step(mats.table, {mats.at(c.text("granules.material"))},
+                                  {w.barrel, w.screw, w.end_plate, w.hopper}, r_small, read_contact_model(c),
+                                  c.si("numerics.dem.time_step_fraction"));
+  return f;
+}
 
 FeedGeometry read_feed_geometry(const config::ResolvedCase& c) {
   FeedGeometry g;

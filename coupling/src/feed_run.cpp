@@ -94,11 +94,11 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   // 1. Materials, geometry, granule sizes, time step.
   DemMaterials mats = read_dem_materials(c);
   const int granule_mat = mats.at(c.text("granules.material"));
-  const int barrel_mat = mats.at(c.text("barrel.material"));
-  const int screw_mat = mats.at(c.text("screw.material"));
-  const int end_mat =
-      c.has("barrel.end_plate_material") ? mats.at(c.text("barrel.end_plate_material")) : barrel_mat;
-  const int hopper_mat = mats.at(c.text("hopper.material"));
+  const FeedWallMaterials wall_mats = read_feed_wall_materials(c);
+  const int barrel_mat = wall_mats.barrel;
+  const int screw_mat = wall_mats.screw;
+  const int end_mat = wall_mats.end_plate;
+  const int hopper_mat = wall_mats.hopper;
   const dem::ContactModel model = read_contact_model(c);
   const FeedGeometry fg = read_feed_geometry(c);
   const dem::ScrewBarrelGeometry geo(fg.screw, fg.grooves, fg.hopper);
@@ -109,9 +109,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   // step and the skin
   const dem::ClumpTemplate tmpl = read_granule_template(c);
   const bool pellets = tmpl.kind != dem::ClumpTemplate::Kind::sphere;
-  const double r_small = pellets ? 0.5 * d_min * *std::min_element(tmpl.radius.begin(), tmpl.radius.end()) /
-                                       (0.5 * tmpl.reference_diameter)
-                                 : 0.5 * d_min;
+  const FeedTimeStep feed_step = feed_time_step(c);
+  const double r_small = feed_step.smallest_radius_m;
   try {
     geo.check_sphere_radius(r_small);
   } catch (const std::invalid_argument& e) {
@@ -120,9 +119,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double rho_g = mats.table[granule_mat].density;
   const dem::ScrewDerived derived =
       dem::derived_quantities(fg.screw, rho_g, mats.table[granule_mat].shear_modulus);
-  const dem::TimeStepInfo ts =
-      dem::compute_time_step(mats.table, {granule_mat}, {barrel_mat, screw_mat, end_mat, hopper_mat}, r_small,
-                             model, c.si("numerics.dem.time_step_fraction"));
+  const dem::TimeStepInfo& ts = feed_step.step;
   const auto seed = static_cast<uint64_t>(c.integer("numerics.seed"));
   dem::NormalSampler sizes(seed), places(seed ^ 0x9e3779b97f4a7c15ULL);
   const double sd = c.si("granules.diameter_sd") * d_mean;

@@ -182,3 +182,51 @@ TEST(FeedRun, AFailedRunLeavesNoEarlierAnswersBehind) {
     EXPECT_NE(head, "old");
   }
 }
+
+// `check` prints the time step the run takes: both come from coupling::feed_time_step, which includes every
+// wall material the run adds. A hopper of its own steel with a restitution of 0.2 against the granules makes
+// the hysteretic spring limit 0.2 pi sqrt(m / (5 R Y / e^2)) (docs/dem.md) the binding one, below 0.2 T_R.
+TEST(FeedRun, CheckPrintsTheTimeStepOfTheRunIncludingTheHopperMaterial) {
+  std::ifstream in(kCase);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("materials:\n",
+          "materials:\n  hopper_steel:\n    density: 7850 kg/m^3\n    shear_modulus: 80 GPa\n"
+          "    poisson_ratio: 0.30\n    yield_strength: 800 MPa\n");
+  replace("interactions:\n",
+          "interactions:\n  - between: [PA6, hopper_steel]\n    restitution: 0.2\n    sliding_friction: 0.4\n"
+          "    rolling_friction: 0.01\n");
+  replace("hopper:\n  material: barrel_steel", "hopper:\n  material: hopper_steel");
+  const fs::path dir = scratch("hopper_step");
+  fs::create_directories(dir);
+  const fs::path case_file = dir / "case.yaml";
+  std::ofstream(case_file) << yaml;
+
+  // expected: the granule material's yield strength (70 MPa) is the smaller one; smallest sphere 1.9 mm
+  const double r = 0.5 * 4e-3 * (1.0 - 0.05), rho = 1150.0, y = 70e6, e = 0.2;
+  const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double spring = 0.2 * std::numbers::pi * std::sqrt(m / (5.0 * r * y / (e * e)));
+  const double rayleigh = std::numbers::pi * r * std::sqrt(rho / 600e6) / (0.1631 * 0.43 + 0.8766);
+  ASSERT_LT(spring, 0.2 * rayleigh);
+
+  const gt::test::Result check = gt::test::run_granutherm("check " + case_file.string());
+  ASSERT_EQ(check.code, 0) << check.output;
+  const size_t at = check.output.find("time step ");
+  ASSERT_NE(at, std::string::npos) << check.output;
+  std::istringstream line(check.output.substr(at + 10));
+  double printed = 0.0;
+  line >> printed;
+  EXPECT_NEAR(printed, spring, 1e-3 * spring) << check.output.substr(at, 120);
+  EXPECT_NE(check.output.find("limited by spring"), std::string::npos);
+
+  const gt::io::Json s =
+      run_ok("hopper_step_run", "--set feed_run.duration='5 ms' --set feed_run.measure_after='2 ms'",
+             case_file.string());
+  EXPECT_NEAR(s.at("time_step_s").as_double(), spring, 1e-12 * spring);
+}

@@ -6,6 +6,7 @@
 #include "granutherm/blockflow/blockflow.hpp"
 #include "granutherm/config/case.hpp"
 #include "granutherm/dem/geometry/screw_geometry.hpp"
+#include "granutherm/dem/material.hpp"
 
 namespace gt::coupling {
 
@@ -19,6 +20,22 @@ struct FeedGeometry {
 /// screw.*, barrel.*: z = 0 at the closed upstream end, the hopper window over [0, opening length],
 /// the flight ending at opening + length after it.
 FeedGeometry read_feed_geometry(const config::ResolvedCase& c);
+
+/// Wall materials of the feed run in the order it adds them: barrel, screw (root and flight), end plate
+/// (barrel.end_plate_material, else the barrel's), hopper.
+struct FeedWallMaterials {
+  int barrel = 0, screw = 0, end_plate = 0, hopper = 0;
+};
+FeedWallMaterials read_feed_wall_materials(const config::ResolvedCase& c);
+
+/// The feed run's DEM time step: the smallest sphere (the template's smallest sphere at the smallest granule
+/// size, granules.diameter_limit) against the granule material and every wall material of the run. One
+/// function, so `check` prints the step the run takes.
+struct FeedTimeStep {
+  dem::TimeStepInfo step;
+  double smallest_radius_m = 0.0;  ///< [m]
+};
+FeedTimeStep feed_time_step(const config::ResolvedCase& c);
 
 /// The plug model of the block-flow baseline (needs the `block_flow` section).
 coupling::blockflow::PlugModel read_plug_model(const config::ResolvedCase& c);
