@@ -17,7 +17,7 @@ target_compile_options(granutherm_contact_conduction PRIVATE -fno-math-errno)  #
 
 add_library(granutherm_coupling src/signals.cpp src/progress.cpp src/dem_from_case.cpp src/shear_bed.cpp
                                 src/run_case.cpp src/thermal_from_case.cpp
-                                src/feed_from_case.cpp src/water_bath.cpp src/measured_balance.cpp src/bed_heat.cpp src/feed_heat.cpp src/heat_bridge.cpp src/feed_heat_answers.cpp
+                                src/feed_from_case.cpp src/water_bath.cpp src/measured_balance.cpp src/bed_heat.cpp src/feed_heat.cpp src/feed_heat_checkpoint.cpp src/heat_bridge.cpp src/feed_heat_answers.cpp
                                 src/granule_frames.cpp src/feed_run.cpp src/feed_checkpoint.cpp src/feed_insertion.cpp
                                 src/feed_segments.cpp src/feed_answers.cpp src/dem_checkpoint.cpp)
 target_include_directories(granutherm_coupling PUBLIC include)

@@ -5,6 +5,7 @@ add_library(granutherm_thermal
   src/material.cpp
   src/heat_partition.cpp
   src/network.cpp
+  src/network_checkpoint.cpp
   src/integrator.cpp
   src/barrel.cpp
   src/screw.cpp

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "granutherm/coupling/dem_checkpoint.hpp"
+#include "granutherm/coupling/feed_heat.hpp"
 #include "granutherm/coupling/feed_run.hpp"
 #include "granutherm/dem/checkpoint_error.hpp"
 #include "granutherm/io/error.hpp"
@@ -32,14 +33,15 @@ namespace {
 // The ledger is written field by field: a member added to it must be added here too.
 static_assert(sizeof(dem::EnergyLedger) == 8 * sizeof(double) + 2 * sizeof(std::vector<double>),
               "EnergyLedger changed: update write_ledger/read_ledger");
-static_assert(sizeof(FeedState) == 448, "FeedState changed: update write_state/read_state and kFeedVersion");
+static_assert(sizeof(FeedState) == 456, "FeedState changed: update write_state/read_state and kFeedVersion");
 
 // The feed checkpoint file (docs/restart.md): "GTFEEDCK", u32 version, u32 byte-order mark, i64 step,
 // f64 time, i32 threads, the case's fingerprint (u64 count, then path, canonical value and user text of
 // each key), u64 FNV-1a hash of these bytes; the System's checkpoint; the samplers `sizes` and `places`;
-// "FEED", the FeedState, u64 FNV-1a hash of the FEED part. Raw bytes in machine order (doubles bit-exact).
+// "FEED", the FeedState, u64 FNV-1a hash of the FEED part; with heat, FeedHeat's part (its own magic
+// "GTFDHEAT", version and hash: feed_heat_checkpoint.cpp). Raw bytes in machine order (doubles bit-exact).
 constexpr char kFeedMagic[8] = {'G', 'T', 'F', 'E', 'E', 'D', 'C', 'K'};
-constexpr uint32_t kFeedVersion = 2;
+constexpr uint32_t kFeedVersion = 3;  // 3: the heat window's end, the FeedHeat part
 constexpr uint32_t kByteOrderMark = 0x01020304u;
 constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL, kFnvPrime = 0x100000001b3ULL;
 
@@ -166,7 +168,7 @@ dem::EnergyLedger read_ledger(Reader& r) {
 void write_state(Writer& w, const FeedState& s) {
   w.bytes("FEED", 4);
   w.pod(s.next_frame), w.pod(s.next_series), w.pod(s.next_sample), w.pod(s.next_insert);
-  w.pod(s.next_checkpoint);
+  w.pod(s.next_checkpoint), w.pod(s.next_heat_window);
   w.pod(s.next_id), w.pod(s.prefilled), w.pod(s.inserted);
   w.vec(s.entered);
   w.pod(static_cast<uint64_t>(s.departed.size()));
@@ -194,7 +196,7 @@ FeedState read_state(Reader& r) {
   if (std::memcmp(tag, "FEED", 4) != 0) throw dem::CheckpointError("corrupted feed checkpoint (FEED tag)");
   s.next_frame = r.pod<double>("clocks"), s.next_series = r.pod<double>("clocks");
   s.next_sample = r.pod<double>("clocks"), s.next_insert = r.pod<double>("clocks");
-  s.next_checkpoint = r.pod<double>("clocks");
+  s.next_checkpoint = r.pod<double>("clocks"), s.next_heat_window = r.pod<double>("clocks");
   s.next_id = r.pod<long long>("next_id"), s.prefilled = r.pod<long long>("prefilled");
   s.inserted = r.pod<long long>("inserted");
   s.entered = r.vec<double>("entered");
@@ -368,7 +370,7 @@ io::ResumePoint check_feed_checkpoint(const config::ResolvedCase& c, const std::
 
 void write_feed_checkpoint(const std::filesystem::path& file, const config::ResolvedCase& c,
                            const dem::System& sys, const dem::NormalSampler& sizes,
-                           const dem::NormalSampler& places, const FeedState& st) {
+                           const dem::NormalSampler& places, const FeedState& st, FeedHeat* heat) {
   const FeedHeader h{.step = sys.step_count(),
                      .time = sys.time(),
                      .threads = omp_get_max_threads(),
@@ -380,13 +382,14 @@ void write_feed_checkpoint(const std::filesystem::path& file, const config::Reso
     sizes.save_checkpoint(o);
     places.save_checkpoint(o);
     write_state(w, st);
+    if (heat) heat->save_checkpoint(o);
   });
 }
 
 FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& from, const config::ResolvedCase& c,
                                     const dem::System& fresh, const dem::NormalSampler& sizes,
                                     const dem::NormalSampler& places, const FeedState& fresh_state,
-                                    double t_measure, double t_end) {
+                                    double t_measure, double t_end, FeedHeat* heat) {
   FeedHeader h;
   FeedCheckpoint k{.sys = std::nullopt, .sizes = sizes, .places = places, .state = {}};
   FeedState& restored = k.state;
@@ -400,6 +403,7 @@ FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& from, const con
       k.sizes.restore_checkpoint(in);
       k.places.restore_checkpoint(in);
       restored = read_state(r);
+      if (heat) heat->restore_checkpoint(in);
       if (in.peek() != std::char_traits<char>::eof())
         throw dem::CheckpointError("unexpected data after the last part");
     });

@@ -88,8 +88,7 @@ double feed_run_duration(const config::ResolvedCase& c) {
 io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Progress* progress,
                           StepBudget* budget, const FeedCheckpoints& checkpoints) {
   const bool restarting = !checkpoints.restart_from.empty();
-  // no checkpoints with heat yet: the thermal state is not in them (docs/restart.md)
-  const bool write_checkpoints = checkpoints.write && !budget && !c.has_section("heat");
+  const bool write_checkpoints = checkpoints.write && !budget;
   FeedState st;
   // 1. Materials, geometry, granule sizes, time step.
   DemMaterials mats = read_dem_materials(c);
@@ -197,10 +196,6 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   // Heat (optional): granule nodes, the barrel's finite-volume model, the screw, thermocouples.
   std::unique_ptr<FeedHeat> heat;
   if (c.has_section("heat")) {
-    if (restarting)
-      c.fail("heat",
-             "restarting a feed run with heat is not supported yet (the thermal state is not in the "
-             "checkpoint): run it from the start");
     heat = std::make_unique<FeedHeat>(c, FeedHeatGeometry{.bore_radius = Rb,
                                                           .root_radius = Rs,
                                                           .barrel_length = z_end,
@@ -252,16 +247,18 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   };
 
   st.next_sample = sample_dt, st.next_insert = insert_dt;
-  double next_window = heat ? heat->interval_s() : 0.0;
+  st.next_heat_window = heat ? heat->interval_s() : 0.0;
   const double checkpoint_dt = c.si("numerics.checkpoint_interval");
   st.next_checkpoint = checkpoint_dt;
 
   // Checkpoints: the System, the samplers and the FeedState, at the top of an iteration (docs/restart.md).
   const std::filesystem::path checkpoint_file = feed_checkpoint_path(out.directory());
-  auto save_checkpoint = [&] { write_feed_checkpoint(checkpoint_file, c, sys, sizes, places, st); };
+  auto save_checkpoint = [&] {
+    write_feed_checkpoint(checkpoint_file, c, sys, sizes, places, st, heat.get());
+  };
   if (restarting) {  // the checkpoint's System, samplers and FeedState replace the fresh ones
-    FeedCheckpoint k =
-        read_feed_checkpoint(checkpoints.restart_from, c, sys, sizes, places, st, t_measure, t_end);
+    FeedCheckpoint k = read_feed_checkpoint(checkpoints.restart_from, c, sys, sizes, places, st, t_measure,
+                                            t_end, heat.get());
     sys = std::move(*k.sys);
     sizes = k.sizes, places = k.places;
     st = std::move(k.state);
@@ -355,9 +352,9 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
     if (t >= st.next_sample - 0.5 * cfg.dt) {
       harvest(true);
       // a heat window ends at the first sample at or after its end (whole multiples of the sample interval)
-      if (heat && t >= next_window - 0.5 * cfg.dt) {
+      if (heat && t >= st.next_heat_window - 0.5 * cfg.dt) {
         heat->advance(sys, st.measuring);
-        while (next_window <= t + 0.5 * cfg.dt) next_window += heat->interval_s();
+        while (st.next_heat_window <= t + 0.5 * cfg.dt) st.next_heat_window += heat->interval_s();
       }
       st.next_sample += sample_dt;
     }

@@ -14,7 +14,7 @@
 // init).
 #include "granutherm/common/error.hpp"
 
-#include "checkpoint_io.hpp"
+#include "granutherm/common/checkpoint_io.hpp"
 
 namespace gt::dem {
 

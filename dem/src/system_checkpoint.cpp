@@ -28,7 +28,7 @@
 #include <ostream>
 #include <string>
 
-#include "checkpoint_io.hpp"
+#include "granutherm/common/checkpoint_io.hpp"
 #include "granutherm/dem/geometry/screw_geometry.hpp"
 #include "granutherm/dem/system.hpp"
 

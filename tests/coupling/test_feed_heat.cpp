@@ -8,7 +8,7 @@
 //   - the bridged run of tests/data/cases/tiny_screw_heat.yaml: every answer of DESIGN.md §5 present, the
 //     bridge's own energy balance closed at its steady state, the bath's mass = throughput x collect time,
 //     T_mix against the bath calculation, the outlet log and frames carry temperatures;
-//   - bad heat input is refused with the key named; restart of a heat run is refused.
+//   - bad heat input is refused with the key named.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -252,8 +252,10 @@ TEST(FeedHeat, BadHeatInputIsRefusedWithTheKey) {
   r = run("--set heat.mode=hot");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("heat.mode"), std::string::npos) << r.output;
-  // a restart of a heat run: refused (the thermal state is not checkpointed yet)
+  // a restart from a checkpoint that is not there: refused naming it (heat runs restart:
+  // test_feed_restart.cpp)
   r = gt::test::run_granutherm("run " + kCase + " -o " + out.string() + " -q --restart " +
                                (out / "checkpoint.bin").string());
-  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
 }

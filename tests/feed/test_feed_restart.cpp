@@ -4,7 +4,8 @@
 // (feed_run.duration extended by --set) gives the answers and the outlet log of a straight run to T, bit
 // for bit; SIGTERM mid-run exits 130 with a checkpoint, and its continuation gives the straight run's
 // answers too; a checkpoint of another case is refused (exit 2) naming the key that differs; a run with
-// multi-sphere pellets continues bit for bit too.
+// multi-sphere pellets continues bit for bit too, and so does a run with heat (the thermal network, the
+// integrator's energy account, the thermocouples and the pending heat are in the checkpoint).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -57,6 +58,11 @@ std::string answers(const fs::path& out, bool extended) {
   s.as_object().erase(std::remove_if(s.as_object().begin(), s.as_object().end(),
                                      [](const auto& kv) { return kv.first == "wall_time_s"; }),
                       s.as_object().end());
+  if (s.contains("heat")) {  // CVODES' counters: a restart builds a fresh instance (one rebuild fewer)
+    auto& h = s["heat"].as_object();
+    h.erase(std::remove_if(h.begin(), h.end(), [](const auto& kv) { return kv.first == "integrator"; }),
+            h.end());
+  }
   auto& f = s["feed_section"].as_object();
   f.erase(std::remove_if(f.begin(), f.end(),
                          [&](const auto& kv) {
@@ -118,6 +124,26 @@ TEST(FeedRestart, PelletRunContinuesBitIdentically) {
   const gt::test::Result r = run(part, full + " --restart " + (part / "checkpoint.bin").string(), pellets);
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_answers(straight, part, true);
+  fs::remove_all(straight), fs::remove_all(part);
+}
+
+// A run with heat (tests/data/cases/tiny_screw_heat.yaml: coupled granules, barrel with cooling bores,
+// thermocouples, the bridge at the end): the temperatures of the outlet log, the barrel field, the bridge's
+// history and every answer continue bit for bit.
+TEST(FeedRestart, HeatRunContinuesBitIdentically) {
+  const std::string heat = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_heat.yaml";
+  const fs::path straight = scratch("heat_straight"), part = scratch("heat_part");
+  ASSERT_EQ(run(straight, kFull, heat).code, 0);
+  const gt::test::Result h = run(part, kPart, heat);
+  ASSERT_EQ(h.code, 0) << h.output;
+  ASSERT_TRUE(fs::exists(part / "checkpoint.bin"));
+  const gt::test::Result r = run(part, kFull + " --restart " + (part / "checkpoint.bin").string(), heat);
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_answers(straight, part, true);
+  for (const char* f : {"channel_temperature.csv", "barrel_temperature.csv", "bridge_history.csv"})
+    EXPECT_EQ(text_of(straight / f), text_of(part / f)) << f;
+  const gt::io::Json s = gt::io::read_json_file(part / "summary.json");
+  EXPECT_TRUE(s.contains("granule_outlet_T_mean_degC"));
   fs::remove_all(straight), fs::remove_all(part);
 }
 

@@ -2,6 +2,8 @@
 // ThermalIntegrator: CVODES BDF with KLU or block-preconditioned SPGMR (integrator.hpp).
 #include "granutherm/thermal/integrator.hpp"
 
+#include "granutherm/common/checkpoint_io.hpp"
+
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -466,6 +468,57 @@ EnergyAccount ThermalIntegrator::energy_account() {
   acc.residual_rel = acc.residual / scale;
   acc.residual_vs_stored = acc.residual / std::max(std::abs(acc.stored_now), 1e-300);
   return acc;
+}
+
+void ThermalIntegrator::save_checkpoint(ckpt::Writer& w) {
+  std::map<std::string, double> done = quad_done_;  // what harvest_quadratures would make of it
+  if (impl_ && impl_->nq > 0 && impl_->advanced) {
+    sunrealtype tq = 0.0;
+    check(CVodeGetQuad(impl_->cv.get(), &tq, impl_->yQ.get()), "CVodeGetQuad");
+    const double* q = N_VGetArrayPointer(impl_->yQ.get());
+    for (std::size_t i = 0; i < impl_->nq; ++i) done[impl_->term_names[i]] += q[i];
+  }
+  w.tag("TINT");
+  w.pod(t_), w.pod(t0_), w.pod(E0_);
+  w.count(done.size());
+  for (const auto& [name, J] : done) w.str(name), w.pod(J);
+  w.vec(source_energy_);
+  const IntegratorStats s = stats();
+  w.pod(s.steps), w.pod(s.rhs_evals), w.pod(s.lin_setups), w.pod(s.err_test_fails), w.pod(s.nonlin_iters);
+  w.pod(s.nonlin_conv_fails), w.pod(s.jac_evals), w.pod(s.lin_iters), w.pod(s.lin_conv_fails);
+  w.pod(s.prec_evals), w.pod(s.prec_solves), w.pod(s.quad_rhs_evals), w.pod(s.reinits), w.pod(s.rebuilds);
+  w.pod(s.pattern_rebuilds);
+}
+
+void ThermalIntegrator::restore_checkpoint(ckpt::Reader& r) {
+  r.tag("TINT");
+  const double t = r.pod<double>("integrator time"), t0 = r.pod<double>("integrator time");
+  const double E0 = r.pod<double>("integrator E0");
+  const uint64_t n = r.count("integrator terms");
+  if (n > 4096) r.fail("corrupted data: count of integrator terms");
+  std::map<std::string, double> done;
+  for (uint64_t k = 0; k < n; ++k) {
+    std::string name = r.str("integrator term");
+    done[name] = r.pod<double>("integrator term");
+  }
+  std::vector<double> sources;
+  r.vec(sources, "integrator sources");
+  IntegratorStats s;
+  s.steps = r.pod<long>("stats"), s.rhs_evals = r.pod<long>("stats"), s.lin_setups = r.pod<long>("stats");
+  s.err_test_fails = r.pod<long>("stats"), s.nonlin_iters = r.pod<long>("stats");
+  s.nonlin_conv_fails = r.pod<long>("stats"), s.jac_evals = r.pod<long>("stats");
+  s.lin_iters = r.pod<long>("stats"), s.lin_conv_fails = r.pod<long>("stats");
+  s.prec_evals = r.pod<long>("stats"), s.prec_solves = r.pod<long>("stats");
+  s.quad_rhs_evals = r.pod<long>("stats"), s.reinits = r.pod<long>("stats"),
+  s.rebuilds = r.pod<long>("stats");
+  s.pattern_rebuilds = r.pod<long>("stats");
+  if (!(t >= t0)) r.fail("corrupted data: the integrator's time is before its start");
+  t_ = t, t0_ = t0, E0_ = E0;
+  quad_done_ = std::move(done);
+  source_energy_ = std::move(sources);
+  base_stats_ = s;
+  impl_.reset();        // the next advance builds a fresh instance from the network's (restored) state
+  structure_seen_ = 0;  // versions start at 1: forces that build
 }
 
 }  // namespace gt::thermal

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "granutherm/thermal/thermocouple.hpp"
 
+#include "granutherm/common/checkpoint_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -87,6 +89,19 @@ double implied_barrel_heat_flow(const Thermocouples& tc, const std::vector<Therm
                          radial_heat_flow_per_length(k, tc.radius(p.inner), Ti, tc.radius(p.outer), To));
   }
   return integrate_axial(std::move(samples), z0, z1);
+}
+
+void Thermocouples::save_checkpoint(ckpt::Writer& w) const {
+  w.tag("TCPL");
+  w.vec(reading_), w.vec(last_field_);
+}
+
+void Thermocouples::restore_checkpoint(ckpt::Reader& r) {
+  r.tag("TCPL");
+  std::vector<double> reading, field;
+  r.vec(reading, "thermocouple readings", specs_.size());
+  r.vec(field, "thermocouple fields", specs_.size());
+  reading_ = std::move(reading), last_field_ = std::move(field);
 }
 
 }  // namespace gt::thermal

@@ -17,11 +17,14 @@
 
 namespace gt::coupling {
 
+class FeedHeat;
+
 /// Writes `file` (replacing it atomically): the header with the case's fingerprint, the step, the time and
-/// the OpenMP thread count; the System; the samplers `sizes` and `places`; the FeedState.
+/// the OpenMP thread count; the System; the samplers `sizes` and `places`; the FeedState; the heat (a run
+/// with heat, else nullptr).
 void write_feed_checkpoint(const std::filesystem::path& file, const config::ResolvedCase& c,
                            const dem::System& sys, const dem::NormalSampler& sizes,
-                           const dem::NormalSampler& places, const FeedState& st);
+                           const dem::NormalSampler& places, const FeedState& st, FeedHeat* heat);
 
 /// A checkpoint restored onto the fresh set-up of the same case.
 struct FeedCheckpoint {
@@ -35,11 +38,12 @@ struct FeedCheckpoint {
 /// The state must fit `fresh_state` (its segment and stationarity-bin counts); it is re-binned for a
 /// measurement window [t_measure, t_end] other than its own. Warns on stderr when the checkpoint was written
 /// with another thread count. Throws ConfigError (bad_checkpoint) for a file that is no feed checkpoint of
-/// this case and build; nothing of the run is changed then.
+/// this case and build; nothing of the run but `heat` is changed then (the run stops). `heat`: a run with
+/// heat, its FeedHeat fresh from the case, restored in place; else nullptr.
 FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& file, const config::ResolvedCase& c,
                                     const dem::System& fresh, const dem::NormalSampler& sizes,
                                     const dem::NormalSampler& places, const FeedState& fresh_state,
-                                    double t_measure, double t_end);
+                                    double t_measure, double t_end, FeedHeat* heat);
 
 /// The ConfigError of a --restart file that cannot be used, and why.
 ConfigError bad_checkpoint(const std::filesystem::path& path, const std::string& why);

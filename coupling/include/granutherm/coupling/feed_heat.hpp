@@ -20,6 +20,7 @@
 // state needs (heat_bridge.hpp): granule and wall heat sources, time-averaged conductances, hold-up.
 #pragma once
 
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -108,6 +109,13 @@ class FeedHeat {
   /// The summary's heat block of the DEM run itself (temperatures, heat split, the network's account).
   io::Json summary();
   double dissipation_collected_J() const { return collected_; }
+
+  /// Checkpoint (feed_heat_checkpoint.cpp; the feed checkpoint writes it after its FEED part): the network,
+  /// the integrator's account, the thermocouples' lag state and every member below that changes during a
+  /// run, as raw bytes (bit-exact). restore_checkpoint runs on a FeedHeat built for the same case and not yet
+  /// advanced; the run then continues bit-identically. Throws CheckpointError; after one, discard *this.
+  void save_checkpoint(std::ostream& out);
+  void restore_checkpoint(std::istream& in);
 
  private:
   thermal::NodeId node_of(long long id) const;

@@ -30,6 +30,7 @@ enum Cls { kGranule, kBarrel, kRoot, kFlight, kEndPlate, kHopper, kNumCls };
 // write_state/read_state in feed_checkpoint.cpp (and kFeedVersion bumped).
 struct FeedState {
   double next_frame = 0.0, next_series = 0.0, next_sample = 0.0, next_insert = 0.0, next_checkpoint = 0.0;
+  double next_heat_window = 0.0;  // end of the current coupling window (heat)
   long long next_id = 0, prefilled = 0,
             inserted = 0;       // ids are sphere ids; prefilled: next_id after the fill
   std::vector<double> entered;  // by sphere id: insertion time, < 0 for granules of the initial fill

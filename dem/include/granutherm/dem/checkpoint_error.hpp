@@ -1,18 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The error of the DEM checkpoints (System::save_checkpoint / restore_checkpoint, NormalSampler).
+// The error of the DEM checkpoints (System::save_checkpoint / restore_checkpoint, NormalSampler): the common
+// gt::CheckpointError (common/checkpoint_error.hpp).
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include "granutherm/common/checkpoint_error.hpp"
 
 namespace gt::dem {
 
-/// A checkpoint could not be written or read: truncated or corrupted data, a checkpoint of another format
-/// version or byte order, or of a different case (materials, walls, screw, configuration). what() says which
-/// and, for a different case, the field with both values.
-class CheckpointError : public std::runtime_error {
- public:
-  explicit CheckpointError(const std::string& message) : std::runtime_error(message) {}
-};
+using CheckpointError = gt::CheckpointError;
 
 }  // namespace gt::dem

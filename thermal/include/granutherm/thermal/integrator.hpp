@@ -79,6 +79,14 @@ class ThermalIntegrator {
   EnergyAccount energy_account();
   /// The energy terms' current rates [W] (watts filled, joules as in energy_account).
   const IntegratorOptions& options() const { return opt_; }
+  /// Checkpoint (feed runs with heat): the time, the energy account so far (every quadrature integrated,
+  /// the current CVODE instance's included; the sources' energy; the initial stored energy) and the
+  /// statistics. The network writes its own part. After restore_checkpoint, on an integrator of the same
+  /// case whose network was restored from the same checkpoint, the next advance builds a fresh CVODE
+  /// instance from the network's state. With reinit_each_window the uninterrupted run re-initialises there
+  /// too, so the continuation is bit-identical; without it the BDF history is lost (not bit-identical).
+  void save_checkpoint(ckpt::Writer& w);
+  void restore_checkpoint(ckpt::Reader& r);
   ThermalNetwork& network() { return net_; }
 
   struct Impl;  // SUNDIALS objects (RAII) and callbacks

@@ -30,6 +30,11 @@
 
 #include "granutherm/thermal/material.hpp"
 
+namespace gt::ckpt {
+class Writer;
+class Reader;
+}  // namespace gt::ckpt
+
 namespace gt::thermal {
 
 using NodeId = std::int32_t;
@@ -190,6 +195,15 @@ class ThermalNetwork {
   const std::vector<std::string>& source_account_names() const { return account_names_; }
   /// From now on, added nodes count as `carried_in` (the integrator calls it once at start).
   void start_ledger() { ledger_started_ = true; }
+
+  // --- checkpoint (feed runs with heat, coupling/feed_heat.cpp; network_checkpoint.cpp) ----------
+  /// Writes every node, edge, chain, source, account and ledger value as raw bytes (bit-exact). The heat
+  /// capacity curves are not written: restore_checkpoint runs on a network built for the same case (the
+  /// same curves added in the same order) and checks their count. A member added to this class must be
+  /// added there too (a static_assert on sizeof catches a forgotten one).
+  void save_checkpoint(ckpt::Writer& w) const;
+  /// Replaces the state by the checkpoint's; on an error (CheckpointError) *this is unchanged.
+  void restore_checkpoint(ckpt::Reader& r);
 
  private:
   enum class Kind : std::uint8_t { State, Fixed, Removed };

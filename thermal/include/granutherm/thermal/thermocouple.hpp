@@ -16,6 +16,11 @@
 
 #include "granutherm/thermal/barrel.hpp"
 
+namespace gt::ckpt {
+class Writer;
+class Reader;
+}  // namespace gt::ckpt
+
 namespace gt::thermal {
 
 struct ThermocoupleSpec {
@@ -38,6 +43,10 @@ class Thermocouples {
   const ThermocoupleSpec& spec(std::size_t i) const { return specs_.at(i); }
   std::size_t size() const { return specs_.size(); }
   const Barrel& barrel() const { return barrel_; }
+  /// Checkpoint: the readings and the field of the last update (the sensors' lag state); the specs come
+  /// from the case, and restore_checkpoint checks their number.
+  void save_checkpoint(ckpt::Writer& w) const;
+  void restore_checkpoint(ckpt::Reader& r);
 
  private:
   const Barrel& barrel_;

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Binary streams of the DEM checkpoints (internal). Values are written as their raw bytes in the machine's
-// byte order (doubles bit-exact); a byte-order mark after the magic rejects a checkpoint of the other order.
-// Every byte from the magic on enters a running FNV-1a 64 hash, written after the last section and checked
-// by the reader, so a corrupted checkpoint is rejected. The reader checks every read against the end of
-// the data, reads vectors in chunks (a corrupted count cannot allocate more than the file holds), checks
-// bools and enums for their valid values, and names the field and byte offset in its errors.
+// Binary streams of the checkpoints (the DEM's, the samplers', the thermal network's of a feed run with
+// heat). Values are written as their raw bytes in the machine's byte order (doubles bit-exact); a byte-order
+// mark after the magic rejects a checkpoint of the other order. Every byte from the magic on enters a running
+// FNV-1a 64 hash, written after the last section and checked by the reader, so a corrupted checkpoint is
+// rejected. The reader checks every read against the end of the data, reads vectors in chunks (a corrupted
+// count cannot allocate more than the file holds), checks bools and enums for their valid values, and names
+// the field and byte offset in its errors.
 #pragma once
 
 #include <algorithm>
@@ -17,9 +18,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "granutherm/dem/checkpoint_error.hpp"
+#include "granutherm/common/checkpoint_error.hpp"
 
-namespace gt::dem::ckpt {
+namespace gt::ckpt {
 
 inline constexpr uint32_t kByteOrderMark = 0x01020304u;
 inline constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
@@ -186,4 +187,4 @@ class Reader {
   size_t pos_ = 0;
 };
 
-}  // namespace gt::dem::ckpt
+}  // namespace gt::ckpt
