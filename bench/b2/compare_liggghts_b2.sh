@@ -27,7 +27,7 @@ warm=${B2_WARMUP:-200}
 export B2_WARMUP=$warm
 "$here/prepare_b2.sh" >/dev/null  # meshes and start state, once, outside the timed loop
 median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else printf "%.4g\n", (a[NR/2]+a[NR/2+1])/2}'; }
-field() { awk -v k="$1" '{for (i = 1; i < NF; i++) if ($(i+1) == k) print $i}'; }  # "... X particle-steps/s" -> X
+field() { awk -v k="$1" '{for (i = 1; i < NF; i++) if ($(i+1) == k || $(i+1) == k ",") print $i}'; }  # "... X particle-steps/s" -> X
 echo "b2 comparison: $steps timed steps after $warm warm-up, $runs interleaved runs per code and thread count, $(nproc) cores"
 echo "granutherm: $GT_EXE; LIGGGHTS: $(command -v liggghts) (mpirun -np T)"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg); OMP_WAIT_POLICY=$OMP_WAIT_POLICY," \
@@ -40,7 +40,7 @@ for t in $threads; do
     o=$(echo "$ol" | field particle-steps/s) op=$(echo "$ol" | field particles)
     ll=$(OMP_NUM_THREADS=1 "$here/run_liggghts_b2.sh" "$t" "$steps" | tail -n 1)
     l=$(echo "$ll" | field particle-steps/s) lp=$(echo "$ll" | field particles)
-    [ -n "$o" ] && [ -n "$l" ] || { echo "compare_liggghts_b2.sh: no rate in '$ol' / '$ll'" >&2; exit 1; }
+    if [ -z "$o" ] || [ -z "$l" ]; then echo "compare_liggghts_b2.sh: no rate in '$ol' / '$ll'" >&2; exit 1; fi
     echo "  threads/ranks $t run $r: granutherm $o ($op particles)  liggghts $l ($lp particles)  (load $(cut -d' ' -f1 /proc/loadavg))"
     ours+=("$o") theirs+=("$l")
   done

@@ -3,7 +3,8 @@
 # Make (once) the LIGGGHTS inputs of B2 that are not in git: the STL meshes (make_stl.py) and the initial
 # fill as a LIGGGHTS data file (granutherm's own fill: `granutherm run` for a few steps, frame 0 of run.h5,
 # fill_to_data.py). Prints the folder. Remade when the case file or the scripts change.
-# env: GT_EXE (default build/app/granutherm of this repo), B2_CACHE (default ${TMPDIR:-/tmp}/granutherm_b2_liggghts)
+# env: GT_EXE (default build/app/granutherm of this repo), B2_CACHE (default ${TMPDIR:-/tmp}/granutherm_b2_liggghts),
+#      B2_STL_ARGS more make_stl.py arguments, e.g. "--max-deviation 100" (part of the cache's stamp)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -12,7 +13,8 @@ cache=${B2_CACHE:-${TMPDIR:-/tmp}/granutherm_b2_liggghts}
 exe=${GT_EXE:-$repo/build/app/granutherm}
 py=/usr/bin/python3
 [ -f "$case_file" ] || { echo "prepare_b2.sh: missing $case_file" >&2; exit 2; }
-stamp=$(cat "$case_file" "$here/make_stl.py" "$here/fill_to_data.py" | sha256sum | cut -c1-16)
+stl_args=${B2_STL_ARGS:-}
+stamp=$( (cat "$case_file" "$here/make_stl.py" "$here/fill_to_data.py"; echo "$stl_args") | sha256sum | cut -c1-16)
 if [ -f "$cache/stamp" ] && [ "$(cat "$cache/stamp")" = "$stamp" ] && [ -f "$cache/b2_fill.data" ]; then
   echo "$cache"; exit 0
 fi
@@ -20,7 +22,8 @@ fi
 $py -c 'import numpy, yaml, h5py' 2>/dev/null || { echo "prepare_b2.sh: needs python3-numpy, python3-yaml, python3-h5py" >&2; exit 2; }
 mkdir -p "$cache"
 rm -f "$cache/stamp"
-$py "$here/make_stl.py" --case "$case_file" --out "$cache" >"$cache/make_stl.log" || { cat "$cache/make_stl.log" >&2; exit 1; }
+# shellcheck disable=SC2086
+$py "$here/make_stl.py" --case "$case_file" --out "$cache" $stl_args >"$cache/make_stl.log" || { cat "$cache/make_stl.log" >&2; exit 1; }
 fill="$cache/fill_run"
 rm -rf "$fill"
 # a few steps are enough: frame 0 (t = 0) holds the channel fill and the first flood-feed layer

@@ -5,6 +5,7 @@
 # usage: bench/b2/run_liggghts_b2.sh [ranks (1)] [steps (5000)]
 # env:   GT_EXE     granutherm binary that makes the initial fill (default build/app/granutherm of this repo)
 #        B2_CACHE   folder for the meshes and the data file, made once (default ${TMPDIR:-/tmp}/granutherm_b2_liggghts)
+#        B2_STL_ARGS more make_stl.py arguments (e.g. "--max-deviation 100"; use another B2_CACHE for them)
 #        B2_KEEP=1  keep the scratch folder (log.txt, out.txt) and print its path
 #        B2_WARMUP  untimed steps before the timed run (default 200, as granutherm's bench)
 #        B2_DUMP    > 0: a particle dump every that many steps (dump.b2 in the scratch folder; implies B2_KEEP)
@@ -16,7 +17,6 @@ ranks=${1:-1} steps=${2:-5000}
 case "$ranks" in ''|*[!0-9]*) echo "run_liggghts_b2.sh: ranks must be a number, not '$ranks'" >&2; exit 2 ;; esac
 case "$steps" in ''|*[!0-9]*) echo "run_liggghts_b2.sh: steps must be a number, not '$steps'" >&2; exit 2 ;; esac
 here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
 command -v liggghts >/dev/null || { echo "run_liggghts_b2.sh: liggghts not installed (apt-get install liggghts openmpi-bin)" >&2; exit 2; }
 command -v mpirun >/dev/null || { echo "run_liggghts_b2.sh: mpirun missing (apt-get install openmpi-bin)" >&2; exit 2; }
 cache=$("$here/prepare_b2.sh")
@@ -32,7 +32,8 @@ cp "$here/liggghts/in.b2" "$work"/
 ln -s "$cache"/screw.stl "$cache"/barrel.stl "$cache"/hopper.stl "$cache"/b2_fill.data "$work"/
 cd "$work"
 args=(-in in.b2 -var nsteps "$steps" -var nwarm "$warm" -var dumpevery "$dump" -log log.txt)
-set -- ${B2_VARS:-}
+# shellcheck disable=SC2086
+set -- ${B2_VARS:-}  # split into name value pairs on purpose
 while [ $# -ge 2 ]; do args+=(-var "$1" "$2"); shift 2; done
 [ $# = 0 ] || { echo "run_liggghts_b2.sh: B2_VARS needs name value pairs" >&2; exit 2; }
 # mpirun also for one rank: a singleton LIGGGHTS loses its error messages here (ORTE show_help)
