@@ -8,7 +8,8 @@
 # block-flow stall check (B_max, the largest pressure ratio over the conveying length).
 # Why this case: the smallest screw that has a conveying length of its own after the opening; the stall
 # threshold is where the plug assumption is strongest (full channel, zero output).
-# Cost: about 35-40 s on one core per run (340 granules, 3.4e5 steps); the study runs 13 of them (about 8 min).
+# Cost: about 1.05e8 particle-steps per run (about 360 granules, 3.4e5 steps): 45-70 s on one core; the study runs
+# 13 of them (measured: 1.35e9 particle-steps, 9-14 min of one core).
 # Known violation of the block-flow assumptions: 4 mm granules in a 5.5 mm channel are one to two layers, not
 # a continuum plug (see the study page).
 case:

@@ -24,7 +24,8 @@ Checks (tolerances and reasons on the page):
 Usage: /usr/bin/python3 validation/blockflow/run.py [--bin build/app/granutherm] [--out DIR] [--work DIR]
        [--reuse] [-J 1]
 --reuse keeps the runs whose summary.json is already in --work. Writes DIR/blockflow.md and blockflow.png;
-exit 0 pass, 1 fail. Cost: 13 runs of about 35-40 s on one core (about 8 min of one core).
+exit 0 pass, 1 fail. Cost (measured 2026-12-13): 13 runs, 1.35e9 particle-steps: about 9 min of one core at the
+2.4e6 particle-steps/s of a quiet core, 14 min at the 1.6e6 of the shared 2-core machine.
 """
 import argparse
 import concurrent.futures
