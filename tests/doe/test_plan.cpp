@@ -290,4 +290,24 @@ TEST(DoePlan, ShippedPlansResolveOnTheScrewCheckCase) {
   EXPECT_EQ(seed.factors.size(), 7u);
   const Study t = prepare_study(seed, dir.path() / "seed");
   EXPECT_GE(static_cast<int>(t.points.size()) - static_cast<int>(model_terms(7, seed.fit.model).size()), 4);
+  // ... and on its own base, the quickstart with heat: every point is a valid case, the 60 mm ones with the
+  // barrel's thermal model and its thermocouples scaled with the screw (before, the 30 mm stand's cooling
+  // bores at 66 mm lay inside the 60.2 mm bore and the plan could not be written)
+  const Plan own = load_plan(kSrc + "/cases/doe_seed.yaml");
+  const Study u = prepare_study(own, dir.path() / "seed_own");
+  write_study(u, "granutherm");
+  const auto q = gt::config::load_case(kSrc + "/cases/quickstart.yaml", gt::config::case_schema());
+  int big = 0;
+  for (const auto& p : u.points) {
+    const auto c = gt::config::load_case((dir.path() / "seed_own" / "cases" / (p.id + ".yaml")).string(),
+                                         gt::config::case_schema());
+    const double scale = c.si("screw.diameter") / q.si("screw.diameter");
+    EXPECT_NEAR(c.si("heat.barrel.outer_diameter"), scale * q.si("heat.barrel.outer_diameter"), 1e-12);
+    EXPECT_NEAR(c.si("heat.barrel.cooling.pitch_diameter"),
+                scale * q.si("heat.barrel.cooling.pitch_diameter"), 1e-12);
+    EXPECT_NEAR(c.si("heat.thermocouples[1].z"), scale * q.si("heat.thermocouples[1].z"), 1e-12);
+    EXPECT_NEAR(c.si("heat.thermocouples[1].depth"), scale * q.si("heat.thermocouples[1].depth"), 1e-12);
+    big += scale > 1.5;
+  }
+  EXPECT_GT(big, 0);
 }

@@ -205,8 +205,9 @@ def seed_doe_cost(bin_, rate):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--doe", default=os.path.join(ROOT, "doe-small"),
-                    help="the DoE folder of cases/doe_small.yaml (default: doe-small in the checkout)")
+    ap.add_argument("--doe", default=os.path.join(ROOT, "validation/report/doe_small"),
+                    help="the DoE folder of cases/doe_small.yaml (default: validation/report/doe_small, the "
+                         "committed run: its design, fits and every point's summary.json)")
     ap.add_argument("--run", action="store_true", help="run the DoE into --doe first (25-90 min on 2 cores)")
     ap.add_argument("--bin", default=os.path.join(ROOT, "build/app/granutherm"))
     ap.add_argument("--out", default=os.path.join(ROOT, "validation/report"))
@@ -411,7 +412,7 @@ def main():
          f"**Result: {'PASS' if ok_all else 'FAIL'}** ({npass} of {len(checks)} checks pass). Produced by "
          f"`validation/doe_trends/run.py --doe {a.doe}`.", "",
          "## Source and set-up", "",
-         f"DoE folder `{doe}`: plan `{any_fit['plan']}` (cases/doe_small.yaml), {len(design)} points, "
+         f"DoE folder `{os.path.relpath(doe, ROOT)}`: plan `{any_fit['plan']}` (cases/doe_small.yaml), {len(design)} points, "
          f"{len(summaries)} with a summary{'' if not missing else ' (missing: ' + ', '.join(missing) + ')'}. Factors: "
          + "; ".join(f"{f['symbol']} = {f['label']} {f['low']:g} ... {f['high']:g} {f['unit']}".rstrip() for f in factors)
          + ". Face-centred central composite (8 cube + 6 axial points, no centre point), quadratic model of 10 terms."

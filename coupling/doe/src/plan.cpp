@@ -445,7 +445,9 @@ Plan load_plan(const std::string& path, const std::string& base_case_override) {
       {FactorKind::back_pressure, {"outlet.back_pressure"}},
       {FactorKind::screw_diameter,
        {"screw.diameter", "screw.lead", "screw.flight_width", "screw.channel_depth",
-        "barrel.hopper_opening_length", "barrel.length_after_hopper"}},
+        "barrel.hopper_opening_length", "barrel.length_after_hopper", "heat.barrel.outer_diameter",
+        "heat.barrel.cooling.pitch_diameter", "heat.barrel.cooling.bore_diameter",
+        "heat.barrel.cooling.width"}},
   };
   for (size_t i = 0; i < n; ++i) {
     if (plan.factors[i].kind != FactorKind::generic) continue;
@@ -636,6 +638,17 @@ std::vector<config::Override> point_overrides(const Plan& plan, const config::Re
              {"screw.lead", "screw.flight_width", "barrel.hopper_opening_length",
               "barrel.length_after_hopper", "barrel.grooves.length", "barrel.grooves.lead"})
           if (base.has(k)) o.push_back({k, qty(base.si(k) * s, 1e-3, "mm")});
+        // the barrel's thermal model and its sensors stay geometrically similar too (a 60 mm screw in the
+        // 30 mm stand's feed bush would put the cooling bores inside the bore); the mesh size stays
+        for (const std::string k : {"heat.barrel.outer_diameter", "heat.barrel.cooling.pitch_diameter",
+                                    "heat.barrel.cooling.bore_diameter", "heat.barrel.cooling.width"})
+          if (base.has(k)) o.push_back({k, qty(base.si(k) * s, 1e-3, "mm")});
+        if (base.has_section("heat"))
+          for (size_t t = 0; t < base.size("heat.thermocouples"); ++t)
+            for (const char* q : {".z", ".depth"}) {
+              const std::string k = fmt::format("heat.thermocouples[{}]{}", t, q);
+              o.push_back({k, qty(base.si(k) * s, 1e-3, "mm")});
+            }
         break;
       }
       case FactorKind::generic: {
