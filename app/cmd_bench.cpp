@@ -21,11 +21,13 @@ namespace gt::app {
 
 namespace {
 // B2: the feed-section test stand for a fixed number of steps (warm-up untimed), output to a scratch folder.
-int run_b2(const bench::B1Options& o) {
+// law_given: --law was given (contact.normal_law of the case is replaced; else the case's own law).
+int run_b2(const bench::B1Options& o, bool law_given) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const std::string file = std::string(GT_SOURCE_DIR) + "/cases/test_stand_30mm.yaml";
-  const config::ResolvedCase c = config::load_case(file, config::case_schema(),
-                                                   {config::parse_override("output.frame_interval=1000 s")});
+  std::vector<config::Override> sets{config::parse_override("output.frame_interval=1000 s")};
+  if (law_given) sets.push_back(config::parse_override("contact.normal_law=" + o.law));
+  const config::ResolvedCase c = config::load_case(file, config::case_schema(), sets);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("granutherm_b2_" + std::to_string(getpid()));
   coupling::StepBudget budget{.warmup = o.warmup, .steps = o.steps};
@@ -37,8 +39,8 @@ int run_b2(const bench::B1Options& o) {
   std::filesystem::remove_all(dir);
   const double rate = budget.particle_steps / budget.timed_wall_s;
   const double particles = budget.particle_steps / static_cast<double>(o.steps);
-  fmt::print("b2: test stand {}, timed {:.3f} s, mean {:.0f} granules\n", file, budget.timed_wall_s,
-             particles);
+  fmt::print("b2: test stand {} ({} contacts), timed {:.3f} s, mean {:.0f} granules\n", file,
+             c.text("contact.normal_law"), budget.timed_wall_s, particles);
   fmt::print("b2: {:.0f} particles, {} steps, {} threads, {:.4g} particle-steps/s\n", particles, o.steps,
              omp_get_max_threads(), rate);
   return kExitOk;
@@ -60,16 +62,18 @@ void register_bench(CLI::App& app, Action& action) {
   cmd->add_option("--steps", opt->steps, "timed steps (default 20000)")->check(CLI::Range(1LL, 1000000000LL));
   cmd->add_option("--warmup", opt->warmup, "untimed steps before (default 200)")
       ->check(CLI::Range(0LL, 1000000000LL));
-  cmd->add_option("--law", opt->law, "contact law: hertz_mindlin (B1's) or hysteretic")
-      ->check(CLI::IsMember({"hertz_mindlin", "hysteretic"}));
+  CLI::Option* law = cmd->add_option("--law", opt->law,
+                                     "contact law: hertz_mindlin (B1's) or hysteretic (b2: the case's law)")
+                         ->check(CLI::IsMember({"hertz_mindlin", "hysteretic"}));
   cmd->add_option("--generate", opt->generate,
                   "a B1-like bed of about N spheres instead of the B1 start state")
       ->check(CLI::Range(0LL, 100000000LL));
   cmd->add_option("--start-state", opt->start_state,
                   "LIGGGHTS text dump to start from (default bench/b1/start_state.dump)");
-  cmd->callback([&action, opt, name] {  // name: keeps the option target alive
+  cmd->callback([&action, opt, name, law] {  // name: keeps the option target alive
     if (*name == "b2") {
-      action = [opt] { return run_b2(*opt); };
+      const bool law_given = law->count() > 0;
+      action = [opt, law_given] { return run_b2(*opt, law_given); };
       return;
     }
     opt->heat = *name == "b1-heat";

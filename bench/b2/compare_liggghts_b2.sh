@@ -10,6 +10,8 @@
 #        OMP_WAIT_POLICY for ours (default passive), OMPI_MCA_mpi_yield_when_idle for LIGGGHTS' MPI (default 1):
 #                idle threads / ranks sleep instead of spinning on a shared machine (as bench/compare_liggghts.sh)
 #        B2_WARMUP untimed steps before the timed ones, both codes (default 200)
+#        B2_LAW   our contact law, `granutherm bench b2 --law` (default hertz_mindlin, LIGGGHTS' law in in.b2;
+#                 `hysteretic` is the case's own law)
 set -eu
 steps=${1:-3000}
 runs=${2:-3}
@@ -24,6 +26,7 @@ command -v liggghts >/dev/null || { echo "compare_liggghts_b2.sh: liggghts not i
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 export OMPI_MCA_mpi_yield_when_idle=${OMPI_MCA_mpi_yield_when_idle:-1}
 warm=${B2_WARMUP:-200}
+law=${B2_LAW:-hertz_mindlin}
 export B2_WARMUP=$warm
 "$here/prepare_b2.sh" >/dev/null  # meshes and start state, once, outside the timed loop
 median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else printf "%.4g\n", (a[NR/2]+a[NR/2+1])/2}'; }
@@ -36,7 +39,7 @@ summary=""
 for t in $threads; do
   ours=() theirs=()
   for r in $(seq "$runs"); do
-    ol=$("$GT_EXE" bench b2 -j "$t" --steps "$steps" --warmup "$warm" | tail -n 1)
+    ol=$("$GT_EXE" bench b2 -j "$t" --steps "$steps" --warmup "$warm" --law "$law" | tail -n 1)
     o=$(echo "$ol" | field particle-steps/s) op=$(echo "$ol" | field particles)
     ll=$(OMP_NUM_THREADS=1 "$here/run_liggghts_b2.sh" "$t" "$steps" | tail -n 1)
     l=$(echo "$ll" | field particle-steps/s) lp=$(echo "$ll" | field particles)
