@@ -30,7 +30,7 @@
 # set force), stationary throughput 11-14 kg/h over the window 1.2-2.4 s; the elliptical pellets are squeezed
 # between the flight and the opening's downstream edge (overlaps to 0.57 of the radius), round ones not.
 # Cost: 2.4 s simulated, run by run.py in 4 stages (the quarters of the window, continued from the checkpoint):
-# round about 2.6 min, elliptical about 8 min on one core (10 spheres per pellet against 2, and a time step of
+# round 2.4 min, elliptical 8.3 min on one core (measured) (10 spheres per pellet against 2, and a time step of
 # 1.30e-6 s against 1.77e-6 s, set by the smallest sphere: about 200 s of CPU per simulated second).
 case:
   name: pellet_shape_round

@@ -23,8 +23,8 @@ stationary, the ledger closes to 1e-3, the pellet volumes agree (exact geometry)
 Usage: /usr/bin/python3 validation/pellet_shape/run.py [--bin build/app/granutherm] [--out DIR] [--work DIR]
        [--reuse]   (--reuse: keep the finished quarters in --work, continue an interrupted run from its checkpoint)
 Writes DIR/pellet_shape.md and pellet_shape.png; exit 0 pass, 1 fail.
-Cost: about 10 minutes on one core (round about 2.5, elliptical about 7: 10 spheres per pellet against 2 and a
-smaller time step).
+Cost: about 11 minutes on one core (measured 10.6: round 2.4, elliptical 8.3; the elliptical pellet has 10
+spheres against 2 and a smaller time step).
 """
 import argparse
 import json
