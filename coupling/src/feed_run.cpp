@@ -180,8 +180,11 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
 
   // 3. Outlet: the back-pressure zone.
   const double zone_volume = annulus * zone_len;
-  const double mass_full = c.si("numerics.feed.zone_full_solid_fraction") * rho_g * zone_volume;
-  const double release = c.si("numerics.feed.zone_release_speed");
+  // zone_force full: no fill limit and no release (OutletZone: 0 switches each off), the sum is p x A
+  const bool zone_full = c.text("outlet.zone_force") == "full";
+  const double mass_full =
+      zone_full ? 0.0 : c.si("numerics.feed.zone_full_solid_fraction") * rho_g * zone_volume;
+  const double release = zone_full ? 0.0 : c.si("numerics.feed.zone_release_speed");
   const double ramp = c.si("numerics.feed.pressure_ramp_time");
   auto set_zone = [&](double t) {
     const double f = ramp > 0.0 ? std::min(1.0, t / ramp) : 1.0;

@@ -230,3 +230,17 @@ TEST(FeedRun, CheckPrintsTheTimeStepOfTheRunIncludingTheHopperMaterial) {
              case_file.string());
   EXPECT_NEAR(s.at("time_step_s").as_double(), spring, 1e-12 * spring);
 }
+
+// outlet.zone_force: full (the seed's force field taken literally): the granules in the zone share exactly
+// p x A at every step, so the window's mean zone force is the set force (the tiny case's zone is never empty
+// in its window); the default (limited) applies less while the zone is loose. The ledger closes either way.
+TEST(FeedRun, FullZoneForceAppliesTheSetForce) {
+  const gt::io::Json full = run_ok("zone_full", "--set outlet.zone_force=full");
+  const auto& f = full.at("feed_section");
+  const double set = f.at("outlet_zone_force_set_N").as_double();
+  EXPECT_NEAR(f.at("outlet_zone_force_mean_N").as_double(), set, 1e-9 * set);
+  EXPECT_LT(std::abs(full.at("energy_ledger_J").at("residual").as_double()),
+            1e-3 * full.at("energy_ledger_J").at("drive_work").as_double());
+  const gt::io::Json limited = run_ok("zone_limited");
+  EXPECT_LT(limited.at("feed_section").at("outlet_zone_force_mean_N").as_double(), 0.99 * set);
+}

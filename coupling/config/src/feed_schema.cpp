@@ -98,6 +98,12 @@ std::shared_ptr<Schema> outlet_section() {
        "force p x channel cross-section by mass (the seed's EDEM force field); they leave at the "
        "flight's end")
       .optional();
+  s->choice("zone_force", {"limited", "full"},
+            "limited: the zone's force grows with its fill up to p x A and spares granules moving upstream "
+            "(numerics.feed.zone_full_solid_fraction, zone_release_speed; docs/feed-section.md); full: the "
+            "granules in the zone always share exactly p x A (the seed's force field taken literally: a few "
+            "loose granules carry the whole force and are thrown back)")
+      .defaults_to("limited");
   return s;
 }
 
