@@ -94,6 +94,7 @@ hopper:
 outlet:
   back_pressure: 36 bar
   zone_length: 60 mm
+  zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 
 feed_run:
   duration: 4 s

@@ -101,6 +101,7 @@ hopper:
 outlet:
   back_pressure: 36 bar           # seed 36-164 bar
   zone_length: 30 mm              # one lead
+  zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 
 feed_run:
   duration: 3 s
