@@ -26,7 +26,7 @@ namespace {
 
 constexpr uint8_t kNoShift = 13;     // code of (0,0,0)
 constexpr uint8_t kNoSurface = 255;  // wall slot of a plane/cylinder wall (no SurfaceId)
-static_assert(static_cast<int>(SurfaceId::count) == 16, "screw_wall_of_surface_ has 16 entries");
+static_assert(static_cast<int>(SurfaceId::count) == 18, "screw_wall_of_surface_ has 18 entries");
 
 inline Eigen::Vector3d to_eigen(const Vec3& v) {
   return {v.x, v.y, v.z};
@@ -46,10 +46,13 @@ uint32_t screw_neighbours(SurfaceId s) {
   const uint32_t flight = bit(S::screw_flight_flank_push) | bit(S::screw_flight_flank_trail) |
                           bit(S::screw_flight_tip) | bit(S::screw_flight_tip_edge_push) |
                           bit(S::screw_flight_tip_edge_trail) | bit(S::screw_flight_root_fillet_push) |
-                          bit(S::screw_flight_root_fillet_trail) | bit(S::screw_flight_end);
+                          bit(S::screw_flight_root_fillet_trail) | bit(S::screw_flight_end) |
+                          bit(S::screw_flight_end_edge);
   switch (s) {
     case S::barrel:
-      return bit(S::barrel_groove_lip) | bit(S::hopper_edge) | bit(S::end_plate);
+      return bit(S::barrel_groove_lip) | bit(S::hopper_edge) | bit(S::end_plate) | bit(S::barrel_flange);
+    case S::barrel_flange:
+      return bit(S::barrel);
     case S::barrel_groove_floor:
       return bit(S::barrel_groove_wall) | bit(S::barrel_groove_end);
     case S::barrel_groove_wall:
@@ -66,26 +69,33 @@ uint32_t screw_neighbours(SurfaceId s) {
     case S::screw_root:
       return bit(S::screw_flight_root_fillet_push) | bit(S::screw_flight_root_fillet_trail) |
              bit(S::screw_flight_flank_push) | bit(S::screw_flight_flank_trail) | bit(S::end_plate) |
-             bit(S::screw_flight_end);
+             bit(S::screw_flight_end) | bit(S::screw_flight_end_edge);
     case S::screw_flight_flank_push:
       return bit(S::screw_root) | bit(S::screw_flight_root_fillet_push) | bit(S::screw_flight_tip_edge_push) |
-             bit(S::screw_flight_tip) | bit(S::screw_flight_end) | bit(S::end_plate);
+             bit(S::screw_flight_tip) | bit(S::screw_flight_end) | bit(S::screw_flight_end_edge) |
+             bit(S::end_plate);
     case S::screw_flight_flank_trail:
       return bit(S::screw_root) | bit(S::screw_flight_root_fillet_trail) |
              bit(S::screw_flight_tip_edge_trail) | bit(S::screw_flight_tip) | bit(S::screw_flight_end) |
-             bit(S::end_plate);
+             bit(S::screw_flight_end_edge) | bit(S::end_plate);
     case S::screw_flight_tip:
       return bit(S::screw_flight_tip_edge_push) | bit(S::screw_flight_tip_edge_trail) |
-             bit(S::screw_flight_flank_push) | bit(S::screw_flight_flank_trail) | bit(S::screw_flight_end);
+             bit(S::screw_flight_flank_push) | bit(S::screw_flight_flank_trail) | bit(S::screw_flight_end) |
+             bit(S::screw_flight_end_edge);
     case S::screw_flight_tip_edge_push:
-      return bit(S::screw_flight_flank_push) | bit(S::screw_flight_tip) | bit(S::screw_flight_end);
+      return bit(S::screw_flight_flank_push) | bit(S::screw_flight_tip) | bit(S::screw_flight_end) |
+             bit(S::screw_flight_end_edge);
     case S::screw_flight_tip_edge_trail:
-      return bit(S::screw_flight_flank_trail) | bit(S::screw_flight_tip) | bit(S::screw_flight_end);
+      return bit(S::screw_flight_flank_trail) | bit(S::screw_flight_tip) | bit(S::screw_flight_end) |
+             bit(S::screw_flight_end_edge);
     case S::screw_flight_root_fillet_push:
-      return bit(S::screw_root) | bit(S::screw_flight_flank_push) | bit(S::screw_flight_end);
+      return bit(S::screw_root) | bit(S::screw_flight_flank_push) | bit(S::screw_flight_end) |
+             bit(S::screw_flight_end_edge);
     case S::screw_flight_root_fillet_trail:
-      return bit(S::screw_root) | bit(S::screw_flight_flank_trail) | bit(S::screw_flight_end);
+      return bit(S::screw_root) | bit(S::screw_flight_flank_trail) | bit(S::screw_flight_end) |
+             bit(S::screw_flight_end_edge);
     case S::screw_flight_end:
+    case S::screw_flight_end_edge:
       return flight | bit(S::screw_root);
     case S::count:
       break;
@@ -303,7 +313,7 @@ ScrewWalls System::add_screw_barrel(const ScrewBarrelGeometry& geometry, std::ar
   screw_walls_.screw_root = partner("screw_root", materials[1], true);
   screw_walls_.screw_flight = partner("screw_flight", materials[2], true);
   screw_walls_.end_plate = partner("end_plate", materials[3], screw_->screw().end_plate_turns);
-  for (int k = 0; k < 16; ++k) {
+  for (int k = 0; k < static_cast<int>(SurfaceId::count); ++k) {
     switch (wall_partner(static_cast<SurfaceId>(k))) {
       case WallPartner::barrel:
         screw_wall_of_surface_[k] = screw_walls_.barrel;

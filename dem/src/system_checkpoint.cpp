@@ -37,10 +37,11 @@ namespace gt::dem {
 namespace {
 
 constexpr char kMagic[9] = "GTDEMSYS";
-constexpr uint32_t kVersion = 4;     // 2: wall-slot overlaps (ContactSlots); 3: zone mass; 4: large overlaps
+constexpr uint32_t kVersion = 5;     // 2: wall-slot overlaps (ContactSlots); 3: zone mass; 4: large overlaps;
+                                     // 5: surface ids renumbered (barrel_flange, screw_flight_end_edge)
 constexpr uint8_t kNoSurface = 255;  // as in system.cpp
 constexpr int kShiftCodes = 27;
-constexpr int kSurfaces = 16;
+constexpr int kSurfaces = 18;
 
 // A forgotten member: these sizes change when a member is added to (or removed from) a class whose state the
 // checkpoint writes field by field. Add the member to save_checkpoint/restore_checkpoint, bump kVersion, then
@@ -51,7 +52,7 @@ constexpr int kSurfaces = 16;
                 "a member of " #T                                                           \
                 " was added or removed: add it to the checkpoint (system_checkpoint.cpp), " \
                 "bump kVersion, then update this size")
-GT_CKPT_SIZE(System, 2736);
+GT_CKPT_SIZE(System, 2744);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 192);

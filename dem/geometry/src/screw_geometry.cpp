@@ -195,6 +195,8 @@ const char* to_string(SurfaceId s) {
       return "barrel_groove_end";
     case SurfaceId::hopper_edge:
       return "hopper_edge";
+    case SurfaceId::barrel_flange:
+      return "barrel_flange";
     case SurfaceId::end_plate:
       return "end_plate";
     case SurfaceId::screw_root:
@@ -215,6 +217,8 @@ const char* to_string(SurfaceId s) {
       return "screw_flight_root_fillet_trail";
     case SurfaceId::screw_flight_end:
       return "screw_flight_end";
+    case SurfaceId::screw_flight_end_edge:
+      return "screw_flight_end_edge";
     case SurfaceId::count:
       break;
   }

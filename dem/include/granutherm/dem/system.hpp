@@ -382,7 +382,7 @@ class System {
 
   std::shared_ptr<const ScrewBarrelGeometry> screw_;
   ScrewWalls screw_walls_;
-  std::array<int, 16> screw_wall_of_surface_{};
+  std::array<int, 18> screw_wall_of_surface_{};
   double screw_phi_at_rebuild_ = 0.0;
   long long screw_missed_ = 0;
   double large_overlap_max_ = 0.0;  // see large_overlaps()

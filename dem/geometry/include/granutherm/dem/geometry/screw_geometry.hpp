@@ -54,6 +54,7 @@ enum class SurfaceId : std::uint8_t {
   barrel_groove_lip,
   barrel_groove_end,
   hopper_edge,
+  barrel_flange,  ///< the barrel's outlet flange (face z = bore_end beyond the bore) and its lip
   end_plate,
   screw_root,
   screw_flight_flank_push,
@@ -63,7 +64,8 @@ enum class SurfaceId : std::uint8_t {
   screw_flight_tip_edge_trail,
   screw_flight_root_fillet_push,
   screw_flight_root_fillet_trail,
-  screw_flight_end,  ///< flat end face of the flight at z_end
+  screw_flight_end,       ///< flat end face of the flight at z_end
+  screw_flight_end_edge,  ///< the rim of that face: its edges with the swept flight surfaces
   count
 };
 const char* to_string(SurfaceId s);
