@@ -235,6 +235,15 @@ Wall Wall::cylinder(Vec3 point, Vec3 axis, double radius, bool granules_inside, 
   return w;
 }
 
+Wall& Wall::with_servo_stops(double offset_min, double offset_max) {
+  const double off = dot(point, normal);
+  if (!(offset_min <= off && off <= offset_max))
+    throw std::invalid_argument("servo stops: the wall's offset along its normal must lie between them");
+  servo_offset_min = offset_min;
+  servo_offset_max = offset_max;
+  return *this;
+}
+
 Wall& Wall::with_servo(double target_force, double vmax, double kp) {
   if (shape != Shape::plane) throw std::invalid_argument("servo: only plane walls can be servo-controlled");
   if (!(target_force > 0) || !(vmax > 0) || !(kp > 0))
@@ -1368,6 +1377,9 @@ void System::step() {
     const double push = -dot(wall_force_[w], WL.normal);
     double v = WL.servo_vmax * WL.servo_kp * (WL.servo_target_force - push) / WL.servo_target_force;
     v = std::clamp(v, -WL.servo_vmax, WL.servo_vmax);
+    // stops: the next move (point += dt v n) ends on a stop at most
+    const double off = dot(WL.point, WL.normal);
+    v = std::clamp(v, (WL.servo_offset_min - off) / cfg_.dt, (WL.servo_offset_max - off) / cfg_.dt);
     WL.velocity = v * WL.normal;
   }
 }

@@ -375,3 +375,20 @@ TEST(LargeOverlaps, AreCountedBelowTheGuard) {
   stop.add_particle(1, 0, r, {2 * r - 0.25 * r, 0, 0});
   EXPECT_THROW(stop.step(), gt::SimulationError);
 }
+
+TEST(ServoWall, StopsAtItsSeatAndItsTravelLimitExactly) {
+  // No granules: the plate pushes with v_max toward the granule side until its seat, then stays there; with
+  // the target force reversed by a granule it would retreat to its travel limit. Offsets along the normal
+  // (0, 0, -1): -z.
+  System s(open_config(1e-5), two_materials(0.5, 0.3, 0.0));
+  const int w = s.add_wall(Wall::plane({0, 0, 0.1}, {0, 0, -1}, 1, "plate")
+                               .with_servo(100.0, 0.5)
+                               .with_servo_stops(-0.1, -0.09993));  // seat at z = 0.09993 m
+  // one sphere far away keeps the System non-empty
+  s.add_particle(0, 0, 0.001, {0.5, 0.5, -0.5});
+  for (int k = 0; k < 40; ++k) s.step();  // 40 steps of 5 um: it would pass the seat after 14
+  EXPECT_DOUBLE_EQ(s.wall(w).point.z, 0.09993);
+  EXPECT_EQ(s.wall(w).velocity.z, 0.0);
+  EXPECT_THROW(Wall::plane({0, 0, 0.1}, {0, 0, -1}, 1).with_servo(1.0, 1.0).with_servo_stops(-0.09, 0.0),
+               std::invalid_argument);
+}

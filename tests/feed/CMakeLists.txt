@@ -2,6 +2,7 @@
 # Feed section: analytic screw/barrel geometry and the block-flow baseline (labels unit + feed).
 gt_add_test(NAME test_blockflow SOURCES test_blockflow.cpp LIBS granutherm_blockflow LABELS unit feed)
 gt_add_test(NAME test_screw_geometry SOURCES test_screw_geometry.cpp LIBS granutherm_screw_geometry LABELS unit feed)
+gt_add_test(NAME test_outlet_flange SOURCES test_outlet_flange.cpp LIBS granutherm_screw_geometry LABELS unit feed)
 gt_add_test(NAME test_screw_wall SOURCES test_screw_wall.cpp LIBS granutherm_dem granutherm_screw_geometry LABELS unit feed)
 # The feed-section run through the binary.
 gt_add_test(NAME test_feed_run SOURCES test_feed_run.cpp LIBS granutherm_io granutherm_common LABELS unit feed)

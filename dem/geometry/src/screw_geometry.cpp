@@ -235,8 +235,9 @@ Eigen::Vector3d screw_to_lab(const Eigen::Vector3d& p, double phi) {
   return {c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z()};
 }
 
-ScrewBarrelGeometry::ScrewBarrelGeometry(const ScrewParams& s, const GrooveParams& g, const HopperWindow& w)
-    : s_(s), g_(g), w_(w) {
+ScrewBarrelGeometry::ScrewBarrelGeometry(const ScrewParams& s, const GrooveParams& g, const HopperWindow& w,
+                                         const OutletFlange& f)
+    : s_(s), g_(g), w_(w), f_(f) {
   require(s.diameter_m > 0.0, "diameter must be > 0");
   require(s.channel_depth_m > 0.0 && s.channel_depth_m < 0.5 * s.diameter_m, "need 0 < channel depth < D/2");
   require(s.lead_m > 0.0, "lead must be > 0");
@@ -285,6 +286,11 @@ ScrewBarrelGeometry::ScrewBarrelGeometry(const ScrewParams& s, const GrooveParam
   if (w.enabled) {
     require(w.z_end_m > w.z_begin_m, "hopper window z_end must be > z_begin");
     require(w.half_angle_rad > 0.0 && w.half_angle_rad < kPi, "hopper half angle must be in (0, pi)");
+  }
+  if (f.enabled) {
+    require(f.z_m >= s.z_end_m, "the outlet flange must lie at or beyond the flight's end");
+    require(!w.enabled || f.z_m > w.z_end_m, "the outlet flange must lie beyond the hopper window");
+    require(g.kind == GrooveKind::none || f.z_m > g.z_end_m, "the outlet flange must lie beyond the grooves");
   }
 }
 
@@ -432,6 +438,19 @@ void ScrewBarrelGeometry::query_barrel(const Eigen::Vector3d& p, double radius, 
   const double ct = rho > 0.0 ? p.x() / rho : 1.0, st = rho > 0.0 ? p.y() / rho : 0.0;
   if (in_window(theta, p.z())) {
     hopper_rim(p, rho, radius, skin, out);
+    return;
+  }
+  if (f_.enabled && p.z() > f_.z_m) {  // beyond the bore's end: the flange's face or its lip
+    if (rho >= r_bore_) {
+      const double d = p.z() - f_.z_m;
+      if (d - radius < skin)
+        push(out, Eigen::Vector3d(p.x(), p.y(), f_.z_m), Eigen::Vector3d(0, 0, 1), zero, d, radius,
+             SurfaceId::barrel_flange);
+    } else {
+      const Eigen::Vector3d x(r_bore_ * ct, r_bore_ * st, f_.z_m);
+      const double d = (p - x).norm();
+      if (d - radius < skin && d > 0.0) push(out, x, (p - x) / d, zero, d, radius, SurfaceId::barrel_flange);
+    }
     return;
   }
   bool bore_in_groove = false;

@@ -70,6 +70,10 @@ struct Wall {
   double servo_target_force = 0.0;  ///< [N]
   double servo_vmax = 0.0;          ///< [m/s]
   double servo_kp = 1.0;            ///< [-]
+  /// Travel stops of a servo plane: its offset along its normal, dot(point, normal), stays within
+  /// [servo_offset_min, servo_offset_max] [m] (a seat and a travel limit); the servo's velocity is cut so
+  /// that the next move lands on a stop, never beyond it (the walls' work stays exact).
+  double servo_offset_min = -1e300, servo_offset_max = 1e300;
   /// Hopper walls (planes only): > 0 makes the plane act only where the foot of the granule centre on the
   /// plane lies outside the cylinder rho = clip_bore_radius about the world z axis and at y > 0, i.e. above
   /// the barrel bore; a granule inside the bore never touches it. 0: the whole plane acts.
@@ -80,6 +84,8 @@ struct Wall {
                        std::string name = "cylinder");
   /// Force-controlled plate. For a pressure target pass target = p * area.
   Wall& with_servo(double target_force, double vmax, double kp = 1.0);
+  /// Servo travel stops (see servo_offset_min); throws unless min <= the current offset <= max.
+  Wall& with_servo_stops(double offset_min, double offset_max);
 };
 
 struct SystemConfig {

@@ -37,6 +37,11 @@
 // line/helix/arc edges with their own contacts; concave corners inside the groove give two contacts.
 // Hopper window: over [z_begin, z_end] and lab angles within +-alpha of +y the bore is absent (no barrel
 // contact); the window's rim (two axial lines, two arcs) is a sharp edge and reports a hopper_edge contact.
+// Outlet flange (optional, OutletFlange): the bore ends at z = z_f in the barrel's flange face, the plane
+// z = z_f (fluid side z > z_f) for rho >= R_b; their edge, the circle rho = R_b at z_f, is sharp and has its
+// own contact (the lip). Voronoi regions: bore for z <= z_f, face for rho >= R_b and z >= z_f, lip for
+// rho < R_b and z > z_f (distance hypot(R_b - rho, z - z_f)). All three are SurfaceId::barrel_flange but the
+// bore, which stays SurfaceId::barrel. The root goes on beyond z_f.
 // End plate: the plane z = z_start (fluid side z > z_start) over the annulus R_s <= rho <= R_b.
 // Wall velocity: omega x r for screw surfaces (and the end plate if it turns), zero for the barrel.
 #pragma once
@@ -143,6 +148,12 @@ struct HopperWindow {
   double half_angle_rad = 0.0;  ///< the window spans lab angles pi/2 +- half_angle (about +y)
 };
 
+/// The bore ends at z_m in the barrel's outlet flange (a seat for an outlet plate beyond it).
+struct OutletFlange {
+  bool enabled = false;
+  double z_m = 0.0;  ///< [m], at or beyond the flight's end, the hopper window and the grooves
+};
+
 namespace detail {
 /// A piece of the 2-D profile in the (rho, zeta) half-plane: a line segment or a circular arc.
 struct ProfilePiece {
@@ -167,11 +178,12 @@ class ScrewBarrelGeometry {
  public:
   /// Throws std::invalid_argument naming the inconsistent parameter.
   ScrewBarrelGeometry(const ScrewParams& screw, const GrooveParams& grooves = {},
-                      const HopperWindow& window = {});
+                      const HopperWindow& window = {}, const OutletFlange& flange = {});
 
   const ScrewParams& screw() const { return s_; }
   const GrooveParams& grooves() const { return g_; }
   const HopperWindow& window() const { return w_; }
+  const OutletFlange& flange() const { return f_; }
   double omega() const { return omega_; }  ///< signed angular velocity about +z [rad/s]
   double c() const { return c_; }          ///< t/(2 pi), signed by handedness [m/rad]
   double root_radius() const { return r_root_; }
@@ -207,6 +219,7 @@ class ScrewBarrelGeometry {
   ScrewParams s_;
   GrooveParams g_;
   HopperWindow w_;
+  OutletFlange f_;
   double omega_ = 0.0, c_ = 0.0, r_root_ = 0.0, r_tip_ = 0.0, r_bore_ = 0.0, half_b_ = 0.0;
   double z0_ = 0.0;                               ///< flight centre helicoid z = z0 + c psi (screw frame)
   double c_g_ = 0.0;                              ///< groove lead / (2 pi) (helical)
