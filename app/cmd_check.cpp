@@ -135,6 +135,27 @@ void print_feed(const config::ResolvedCase& c) {
              d.channel_area_m2 * 1e6, d.channel_volume_per_turn_m3 * 1e6);
   fmt::print("  screw length              {:.4g} mm ({:.3g} mm under the hopper opening)\n",
              g.screw.z_end_m * 1e3, g.hopper.z_end_m * 1e3);
+  {  // the back pressure: zone or plate, and the force it sets
+    const double p_out = c.si("outlet.back_pressure");
+    const double Rb = 0.5 * g.screw.diameter_m + g.screw.clearance_m,
+                 Rs = 0.5 * g.screw.diameter_m - g.screw.channel_depth_m;
+    if (g.plate) {
+      const double A = std::numbers::pi * (Rb * Rb - Rs * Rs);
+      fmt::print(
+          "  outlet                    pressure plate: {:.4g} bar x annulus {:.4g} mm^2 = {:.4g} N, seat "
+          "{:.4g} mm "
+          "beyond the flight's end, opening at most {:.3g} mm, at most {:.3g} m/s; material {}\n",
+          p_out * 1e-5, A * 1e6, p_out * A, (g.flange.z_m - g.screw.z_end_m) * 1e3,
+          g.plate_max_opening_m * 1e3, g.plate_max_speed_m_s,
+          c.has("outlet.plate.material") ? c.text("outlet.plate.material")
+                                         : c.text("barrel.material") + " (the barrel's)");
+    } else if (c.has("outlet.zone_length")) {
+      fmt::print(
+          "  outlet                    zone of {:.3g} mm: {:.4g} bar x channel {:.4g} mm^2 = {:.4g} N ({})\n",
+          c.si("outlet.zone_length") * 1e3, p_out * 1e-5, d.channel_area_m2 * 1e6, p_out * d.channel_area_m2,
+          c.text("outlet.zone_force"));
+    }
+  }
   if (c.has_section("feed_run") && c.has_section("hopper")) {
     // Cost estimate: channel and hopper at a solid fraction of 0.55, the speed measured on 1 core (README).
     constexpr double kRate =

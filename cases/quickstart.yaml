@@ -106,6 +106,7 @@ hopper:
 
 outlet:
   back_pressure: 36 bar
+  back_pressure_by: zone         # the seed's EDEM force field; `plate`: the test stand's force-controlled plate (docs/feed-section.md)
   zone_length: 20 mm
   zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 

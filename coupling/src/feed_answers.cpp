@@ -33,7 +33,8 @@ io::Json stationarity_json(const Stationarity& x) {
 
 // power_by_partner_W: the dissipation of the window by contact partner [W].
 io::Json partner_power(const dem::EnergyLedger& e, const dem::EnergyLedger& at_start,
-                       const dem::ScrewWalls& sw, const std::vector<int>& hopper_walls, double window) {
+                       const dem::ScrewWalls& sw, const std::vector<int>& hopper_walls, int plate_wall,
+                       double window) {
   io::Json partner = io::Json::object();
   partner["barrel"] = class_power(e, at_start, 1 + sw.barrel, window);
   partner["screw_root"] = class_power(e, at_start, 1 + sw.screw_root, window);
@@ -43,6 +44,7 @@ io::Json partner_power(const dem::EnergyLedger& e, const dem::EnergyLedger& at_s
   double hopper_diss = 0.0;
   for (int w : hopper_walls) hopper_diss += class_power(e, at_start, 1 + w, 1.0);
   partner["hopper"] = hopper_diss / window;
+  if (plate_wall >= 0) partner["outlet_plate"] = class_power(e, at_start, 1 + plate_wall, window);
   return partner;
 }
 
@@ -89,15 +91,17 @@ io::Json residence_time(const std::vector<Departure>& departed) {
 
 // Each axial segment: its range, the dissipation by partner, the estimator, the barrel normal stress and the
 // solid fraction (means over the samples).
-io::Json segments_json(const FeedSegments& seg, const FeedState& st, double window, double ns) {
+io::Json segments_json(const FeedSegments& seg, const FeedState& st, double window, double ns, bool plate) {
   io::Json segs = io::Json::array();
   for (int k = 0; k < seg.count; ++k) {
     io::Json g = io::Json::object();
     g["z_begin_m"] = k * seg.length;
     g["z_end_m"] = std::min((k + 1) * seg.length, seg.z_out);
     io::Json d = io::Json::object();
-    const char* names[kNumCls] = {"granule", "barrel", "screw_root", "screw_flight", "end_plate", "hopper"};
-    for (int j = 0; j < kNumCls; ++j) d[names[j]] = st.seg_diss[k][j] / window;
+    const char* names[kNumCls] = {"granule",   "barrel", "screw_root",  "screw_flight",
+                                  "end_plate", "hopper", "outlet_plate"};
+    for (int j = 0; j < kNumCls; ++j)
+      if (j != kPlate || plate) d[names[j]] = st.seg_diss[k][j] / window;
     g["power_by_partner_W"] = d;
     io::Json es = io::Json::object();
     es["barrel"] = st.seg_est[k][0] / ns;
@@ -181,13 +185,15 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   const double omega = setup.omega, p_back = setup.back_pressure, annulus = setup.annulus;
 
   // The window's energy ledger: the drive's work on the granules, the other walls' (at rest: ~0), the
-  // outlet zone's, the granules carried in and out, against the changes of the granules' energy.
+  // outlet's (the zone's, or the plate's), the granules carried in and out, against the changes of the
+  // granules' energy.
   auto dwall = [&](int w) { return e.wall_work.at(w) - at_start.wall_work.at(w); };
   WindowLedger ledger = ledger_change(e, at_start);
   const double drive = dwall(sw.screw_root) + dwall(sw.screw_flight);
   double other_walls = dwall(sw.barrel) + dwall(sw.end_plate);
   for (int w : setup.hopper_walls) other_walls += dwall(w);
-  const double outlet = -(e.zone_work - at_start.zone_work);
+  const bool plate = setup.plate_wall >= 0;
+  const double outlet = plate ? -dwall(setup.plate_wall) : -(e.zone_work - at_start.zone_work);
   const double cin = e.carried_in - at_start.carried_in, cout = e.carried_out - at_start.carried_out;
   ledger.drive_work = drive, ledger.outlet_work = outlet, ledger.carried_in = cin, ledger.carried_out = cout;
   ledger.residual = drive + other_walls - outlet + cin - cout - ledger.kinetic_change -
@@ -225,7 +231,7 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   else
     s["specific_drive_power_note"] = "nothing left the outlet in the window: no specific drive power";
 
-  s["power_by_partner_W"] = partner_power(e, at_start, sw, setup.hopper_walls, window);
+  s["power_by_partner_W"] = partner_power(e, at_start, sw, setup.hopper_walls, setup.plate_wall, window);
   s["power_by_mechanism_W"] = mechanism_power(e, at_start, window);
   io::Json est = io::Json::object();
   const double ns = st.samples ? static_cast<double>(st.samples) : 1.0;
@@ -247,9 +253,21 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   feed["samples"] = static_cast<std::int64_t>(st.samples);
   feed["throughput_stationarity_kg_per_h"] = throughput_stationarity(setup, st, window);
   feed["torque_stationarity_Nm"] = torque_stationarity(setup, st);
-  feed["outlet_zone_force_set_N"] = p_back * annulus;
-  feed["outlet_zone_force_mean_N"] =
-      st.torque_steps ? st.zone_force_sum / static_cast<double>(st.torque_steps) : 0.0;
+  const double steps = st.torque_steps ? static_cast<double>(st.torque_steps) : 1.0;
+  feed["back_pressure_by"] = plate ? "plate" : "zone";
+  if (plate) {  // the force of the granules on the plate, the pressure it means, the plate's opening
+    const double f_mean = st.zone_force_sum / steps;
+    feed["outlet_plate_force_set_N"] = p_back * setup.plate_area;
+    feed["outlet_plate_force_mean_N"] = f_mean;
+    feed["outlet_plate_pressure_mean_bar"] = f_mean / setup.plate_area * 1e-5;
+    feed["outlet_plate_area_m2"] = setup.plate_area;
+    feed["outlet_plate_opening_mean_mm"] = st.plate_gap_sum / steps * 1e3;
+    feed["outlet_plate_opening_max_mm"] = st.plate_gap_max * 1e3;
+    feed["outlet_plate_closed_fraction"] = static_cast<double>(st.plate_closed_steps) / steps;
+  } else {
+    feed["outlet_zone_force_set_N"] = p_back * annulus;
+    feed["outlet_zone_force_mean_N"] = st.zone_force_sum / steps;
+  }
   feed["annulus_area_m2"] = annulus;
   feed["helix_angle_barrel_deg"] = derived.helix_angle_barrel_rad * 180.0 / kPi;
   feed["helix_angle_mean_deg"] = derived.helix_angle_mean_rad * 180.0 / kPi;
@@ -265,7 +283,7 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
     feed["large_overlaps"] = j;
   }
   feed["residence_time"] = residence_time(st.departed);
-  feed["segments"] = segments_json(setup.segments, st, window, ns);
+  feed["segments"] = segments_json(setup.segments, st, window, ns, setup.plate_wall >= 0);
   s["feed_section"] = feed;
 
   if (c.has_section("block_flow")) s["block_flow"] = block_flow(c, p_back, setup.geometry.conveying_length_m);

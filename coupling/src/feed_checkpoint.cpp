@@ -33,7 +33,7 @@ namespace {
 // The ledger is written field by field: a member added to it must be added here too.
 static_assert(sizeof(dem::EnergyLedger) == 8 * sizeof(double) + 2 * sizeof(std::vector<double>),
               "EnergyLedger changed: update write_ledger/read_ledger");
-static_assert(sizeof(FeedState) == 456, "FeedState changed: update write_state/read_state and kFeedVersion");
+static_assert(sizeof(FeedState) == 480, "FeedState changed: update write_state/read_state and kFeedVersion");
 
 // The feed checkpoint file (docs/restart.md): "GTFEEDCK", u32 version, u32 byte-order mark, i64 step,
 // f64 time, i32 threads, the case's fingerprint (u64 count, then path, canonical value and user text of
@@ -41,7 +41,7 @@ static_assert(sizeof(FeedState) == 456, "FeedState changed: update write_state/r
 // "FEED", the FeedState, u64 FNV-1a hash of the FEED part; with heat, FeedHeat's part (its own magic
 // "GTFDHEAT", version and hash: feed_heat_checkpoint.cpp). Raw bytes in machine order (doubles bit-exact).
 constexpr char kFeedMagic[8] = {'G', 'T', 'F', 'E', 'E', 'D', 'C', 'K'};
-constexpr uint32_t kFeedVersion = 3;  // 3: the heat window's end, the FeedHeat part
+constexpr uint32_t kFeedVersion = 4;  // 3: the heat window's end, the FeedHeat part; 4: the outlet plate
 constexpr uint32_t kByteOrderMark = 0x01020304u;
 constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL, kFnvPrime = 0x100000001b3ULL;
 
@@ -186,6 +186,7 @@ void write_state(Writer& w, const FeedState& s) {
   w.vec(s.bin_torque), w.vec(s.bin_steps), w.pod(s.binned_until);
   w.pod(s.torque_sum), w.pod(s.zone_force_sum), w.pod(s.torque_steps), w.pod(s.mass_left_window);
   w.pod(s.particle_steps);
+  w.pod(s.plate_gap_sum), w.pod(s.plate_gap_max), w.pod(s.plate_closed_steps);
   w.hash();
 }
 
@@ -223,6 +224,8 @@ FeedState read_state(Reader& r) {
   s.torque_sum = r.pod<double>("torque_sum"), s.zone_force_sum = r.pod<double>("zone_force_sum");
   s.torque_steps = r.pod<long long>("torque_steps"), s.mass_left_window = r.pod<double>("mass_left_window");
   s.particle_steps = r.pod<double>("particle_steps");
+  s.plate_gap_sum = r.pod<double>("plate_gap_sum"), s.plate_gap_max = r.pod<double>("plate_gap_max");
+  s.plate_closed_steps = r.pod<long long>("plate_closed_steps");
   r.hash("FEED");
   return s;
 }

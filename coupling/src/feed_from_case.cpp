@@ -29,6 +29,7 @@ FeedWallMaterials read_feed_wall_materials(const config::ResolvedCase& c) {
   w.screw = mats.at(c.text("screw.material"));
   w.end_plate = c.has("barrel.end_plate_material") ? mats.at(c.text("barrel.end_plate_material")) : w.barrel;
   w.hopper = mats.at(c.text("hopper.material"));
+  w.plate = c.has("outlet.plate.material") ? mats.at(c.text("outlet.plate.material")) : w.barrel;
   return w;
 }
 
@@ -43,8 +44,8 @@ FeedTimeStep feed_time_step(const config::ResolvedCase& c) {
   FeedTimeStep f;
   f.smallest_radius_m = r_small;
   f.step = dem::compute_time_step(mats.table, {mats.at(c.text("granules.material"))},
-                                  {w.barrel, w.screw, w.end_plate, w.hopper}, r_small, read_contact_model(c),
-                                  c.si("numerics.dem.time_step_fraction"));
+                                  {w.barrel, w.screw, w.end_plate, w.hopper, w.plate}, r_small,
+                                  read_contact_model(c), c.si("numerics.dem.time_step_fraction"));
   return f;
 }
 
@@ -66,6 +67,12 @@ FeedGeometry read_feed_geometry(const config::ResolvedCase& c) {
                                .z_begin_m = 0.0,
                                .z_end_m = opening,
                                .half_angle_rad = 0.5 * c.si("barrel.hopper_opening_angle")};
+  if (c.text("outlet.back_pressure_by") == "plate") {
+    g.plate = true;
+    g.flange = {.enabled = true, .z_m = g.screw.z_end_m + c.si("outlet.plate.chamber_length")};
+    g.plate_max_opening_m = c.si("outlet.plate.max_opening");
+    g.plate_max_speed_m_s = c.si("outlet.plate.max_speed");
+  }
   if (c.has_section("barrel.grooves")) {
     g.grooves.kind =
         c.text("barrel.grooves.kind") == "axial" ? dem::GrooveKind::axial : dem::GrooveKind::helical;

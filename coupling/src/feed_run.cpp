@@ -100,7 +100,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const int hopper_mat = wall_mats.hopper;
   const dem::ContactModel model = read_contact_model(c);
   const FeedGeometry fg = read_feed_geometry(c);
-  const dem::ScrewBarrelGeometry geo(fg.screw, fg.grooves, fg.hopper);
+  const dem::ScrewBarrelGeometry geo(fg.screw, fg.grooves, fg.hopper, fg.flange);
+  const bool plate = fg.plate;  // back pressure by the outlet plate, else by the zone
   const double d_mean = c.si("granules.diameter");
   const double d_min = d_mean * (1.0 - c.si("granules.diameter_limit"));
   const double d_max = d_mean * (1.0 + c.si("granules.diameter_limit"));
@@ -135,9 +136,12 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
 
   const double Rb = geo.bore_radius(), Rs = geo.root_radius();
   const double z_end = fg.screw.z_end_m, L_open = fg.hopper.z_end_m;
-  const double zone_len = c.si("outlet.zone_length");
-  const double z_out = z_end - extent;  // the outlet plane: granules (their centres of mass) past it leave
-  if (!(zone_len < z_out - L_open))
+  const double zone_len = plate ? 0.0 : c.si("outlet.zone_length");
+  // zone: the outlet plane, granules (their centres of mass) past it leave; the initial fill ends there
+  const double z_out = z_end - extent;
+  // plate: its seat, the end of the bore; granules leave between plate and flange (step 3)
+  const double z_seat = plate ? fg.flange.z_m : z_end;
+  if (!plate && !(zone_len < z_out - L_open))
     c.fail("outlet.zone_length",
            fmt::format("must be shorter than the screw after the hopper opening less one granule diameter "
                        "({:g} mm)",
@@ -152,7 +156,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double margin = 2.0 * extent;
   const double Rx = Rb + groove_depth + margin;
   cfg.box.lo = {-Rx, -Rx, -margin};
-  cfg.box.hi = {Rx, Rb + hopper_h + margin, z_out + 2.0 * margin};
+  cfg.box.hi = {Rx, Rb + hopper_h + margin,
+                plate ? z_seat + fg.plate_max_opening_m + margin : z_out + 2.0 * margin};
   cfg.gravity = {0.0, -c.si("gravity"), 0.0};
   dem::System sys(cfg, mats.table);
   const dem::ScrewWalls sw = sys.add_screw_barrel(geo, {barrel_mat, screw_mat, screw_mat, end_mat});
@@ -178,7 +183,18 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   hopper_walls.push_back(
       sys.add_wall(dem::Wall::plane({0, Rb + hopper_h, 0}, {0, -1, 0}, hopper_mat, "hopper_lid")));
 
-  // 3. Outlet: the back-pressure zone.
+  // 3. Outlet: the back-pressure zone, or the plate: a servo plane z = z_p >= z_seat across the bore,
+  // pushed upstream with the ramped p x pi (R_b^2 - R_s^2) (PHYSICS.md §4.4 option 1; a massless plate
+  // with viscous damping F_set / v_max, dem::Wall servo), stopped by its seat and its travel limit.
+  const double plate_area = kPi * (Rb * Rb - Rs * Rs);
+  const double plate_force = p_back * plate_area;
+  int plate_wall = -1;
+  if (plate)
+    plate_wall = sys.add_wall(dem::Wall::plane({0, 0, z_seat}, {0, 0, -1}, wall_mats.plate, "outlet_plate")
+                                  .with_servo(plate_force, fg.plate_max_speed_m_s)
+                                  .with_servo_stops(-(z_seat + fg.plate_max_opening_m), -z_seat));
+  auto plate_push = [&] { return plate ? sys.wall_force(plate_wall).z : 0.0; };  // granules on the plate [N]
+  auto plate_opening = [&] { return plate ? sys.wall(plate_wall).point.z - z_seat : 0.0; };
   const double zone_volume = annulus * zone_len;
   // zone_force full: no fill limit and no release (OutletZone: 0 switches each off), the sum is p x A
   const bool zone_full = c.text("outlet.zone_force") == "full";
@@ -188,6 +204,10 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double ramp = c.si("numerics.feed.pressure_ramp_time");
   auto set_zone = [&](double t) {
     const double f = ramp > 0.0 ? std::min(1.0, t / ramp) : 1.0;
+    if (plate) {  // the servo needs a target > 0: the ramp starts at 1e-3 of the force
+      sys.wall_mutable(plate_wall).servo_target_force = std::max(f, 1e-3) * plate_force;
+      return;
+    }
     sys.set_outlet_zone({.z_begin = z_out - zone_len,
                          .z_end = z_out,
                          .force_z = -f * p_back * annulus,
@@ -201,8 +221,8 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   if (c.has_section("heat")) {
     heat = std::make_unique<FeedHeat>(c, FeedHeatGeometry{.bore_radius = Rb,
                                                           .root_radius = Rs,
-                                                          .barrel_length = z_end,
-                                                          .outlet_z = z_out,
+                                                          .barrel_length = z_seat,
+                                                          .outlet_z = plate ? z_seat : z_out,
                                                           .barrel_wall = sw.barrel,
                                                           .root_wall = sw.screw_root,
                                                           .flight_wall = sw.screw_flight});
@@ -221,7 +241,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
 
   out.set_meta("time_step_s", ts.chosen_s);
   out.set_meta("rayleigh_time_step_s", ts.rayleigh_s);
-  out.write_static({barrel_mesh(Rb, 0.0, z_end, fg.hopper)});
+  out.write_static({barrel_mesh(Rb, 0.0, z_seat, fg.hopper)});
 
   // 5. Time loop.
   const double t_end = feed_run_duration(c), t_measure = c.si("feed_run.measure_after");
@@ -230,8 +250,10 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   const double insert_dt = c.si("numerics.feed.insertion_interval");
   const double omega = geo.omega();
   const FeedSegments seg =
-      feed_segments(fg.screw.lead_m, static_cast<int>(c.integer("numerics.feed.segments_per_lead")), z_out,
-                    derived.channel_area_m2);
+      plate ? feed_segments(fg.screw.lead_m, static_cast<int>(c.integer("numerics.feed.segments_per_lead")),
+                            z_seat, derived.channel_area_m2, z_end, plate_area)
+            : feed_segments(fg.screw.lead_m, static_cast<int>(c.integer("numerics.feed.segments_per_lead")),
+                            z_out, derived.channel_area_m2);
   const auto nbins = static_cast<size_t>(c.integer("numerics.feed.stationarity_bins"));
   const double window_len = t_end - t_measure;
   st.seg_diss.assign(static_cast<size_t>(seg.count), std::array<double, kNumCls>{});
@@ -244,7 +266,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   // Every contact's dissipation since the last reset is harvested (segment sums while measuring, heat), then
   // reset: at every sample, and before granules leave (their contacts' share would be lost with them).
   auto harvest = [&](bool estimate) {
-    if (st.measuring) sample_contacts(sys, seg, sw, Rb, estimate, st);
+    if (st.measuring) sample_contacts(sys, seg, sw, Rb, plate_wall, estimate, st);
     if (heat) heat->collect(sys);
     sys.reset_contact_dissipation();  // also keeps the record of ended contacts short
   };
@@ -304,18 +326,29 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
     }
     // Removal and insertion between steps, before the next one, so that the ledger's state (updated by the
     // step) and its carried-in/out terms always describe the same granules.
-    // granules past the flight's end leave (logged); every step, so none passes the box's end
+    // granules past the outlet leave (logged); every step, so none passes the box's end. Zone: past the
+    // outlet plane. Plate: a centre beyond the seat and outside the bore radius, i.e. half way out through
+    // the gap between plate and flange (a pellet when any of its spheres is), before any sphere centre can
+    // leave the bore's radius (where the hopper's walls would act).
     {
       const auto& p = sys.particles();
       const double t = sys.time();
       const double leave_at = z_out;
+      const double Rb2 = Rb * Rb;
+      auto gone = [&](const dem::Vec3& x) {
+        return plate ? x.z > z_seat && x.x * x.x + x.y * x.y >= Rb2 : x.z >= leave_at;
+      };
       const dem::RigidBodies& bodies = sys.bodies();
-      bool leaving = false;
-      for (size_t i = 0; i < p.size() && !leaving; ++i) leaving = p.body[i] < 0 && p.x[i].z >= leave_at;
-      for (int b = 0; b < bodies.size() && !leaving; ++b) leaving = bodies.position(b).z >= leave_at;
+      std::vector<char> body_gone(static_cast<size_t>(bodies.size()), 0);
+      for (size_t i = 0; i < p.size(); ++i)
+        if (p.body[i] >= 0 && (plate ? gone(p.x[i]) : false)) body_gone[static_cast<size_t>(p.body[i])] = 1;
+      for (int b = 0; b < bodies.size(); ++b)
+        if (!plate && gone(bodies.position(b))) body_gone[static_cast<size_t>(b)] = 1;
+      bool leaving = std::find(body_gone.begin(), body_gone.end(), 1) != body_gone.end();
+      for (size_t i = 0; i < p.size() && !leaving; ++i) leaving = p.body[i] < 0 && gone(p.x[i]);
       if (leaving && (st.measuring || heat)) harvest(false);
       for (size_t i = 0; i < p.size(); ++i) {
-        if (p.body[i] >= 0 || !(p.x[i].z >= leave_at)) continue;
+        if (p.body[i] >= 0 || !gone(p.x[i])) continue;
         const long long id = p.id[i];
         const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
         st.departed.push_back(
@@ -324,10 +357,11 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
         if (st.measuring) st.mass_left_window += p.mass[i];
         sys.remove_particle_at(static_cast<int>(i));
       }
-      // pellets leave whole when their centre of mass passes z_out, logged once with the body's mass
+      // pellets leave whole, logged once with the body's mass (remove_body keeps the order of the others
+      // until the next step: body_gone's indices stay valid)
       for (int b = 0; b < bodies.size(); ++b) {
         const dem::Vec3 x = bodies.position(b);
-        if (!(x.z >= leave_at)) continue;
+        if (!body_gone[static_cast<size_t>(b)]) continue;
         const long long id = bodies.first_sphere_id(b);
         const double m = bodies.mass(b);
         const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
@@ -348,7 +382,12 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
     if (st.measuring) {
       const double m = drive_torque();  // drive torque on the screw
       st.torque_sum += m, ++st.torque_steps;
-      st.zone_force_sum += -sys.outlet_zone_force();
+      st.zone_force_sum += plate ? plate_push() : -sys.outlet_zone_force();
+      if (plate) {
+        const double gap = plate_opening();
+        st.plate_gap_sum += gap, st.plate_gap_max = std::max(st.plate_gap_max, gap);
+        if (gap <= 0.0) ++st.plate_closed_steps;
+      }
       const size_t b = std::min(nbins - 1, static_cast<size_t>((t - st.t_start) / window_len * nbins));
       st.bin_torque[b] += m, ++st.bin_steps[b];
     }
@@ -371,11 +410,16 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
           {"kinetic_J", l.kinetic + l.rotational},
           {"dissipated_J", l.total_dissipated()},
           {"drive_work_J", l.wall_work.at(sw.screw_root) + l.wall_work.at(sw.screw_flight)},
-          {"outlet_work_J", -l.zone_work},
-          {"ledger_residual_J", l.residual()},
-          {"granules_in_outlet_zone", static_cast<double>(sys.spheres_in_outlet_zone())},
-          {"outlet_zone_force_N", -sys.outlet_zone_force()},
-          {"measuring", st.measuring ? 1.0 : 0.0}};
+          {"outlet_work_J", plate ? -l.wall_work.at(plate_wall) : -l.zone_work},
+          {"ledger_residual_J", l.residual()}};
+      if (plate) {
+        row.push_back({"outlet_plate_force_N", plate_push()});
+        row.push_back({"outlet_plate_opening_mm", plate_opening() * 1e3});
+      } else {
+        row.push_back({"granules_in_outlet_zone", static_cast<double>(sys.spheres_in_outlet_zone())});
+        row.push_back({"outlet_zone_force_N", -sys.outlet_zone_force()});
+      }
+      row.push_back({"measuring", st.measuring ? 1.0 : 0.0});
       if (heat) append_heat_columns(row, *heat);
       out.append_timeseries(row);
       st.next_series += series_dt;
@@ -410,7 +454,9 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
                        .binned_window = window_len,
                        .bins = nbins,
                        .shape = dem::ClumpTemplate::kind_name(tmpl.kind),
-                       .spheres_per_granule = source.spheres_per_granule()},
+                       .spheres_per_granule = source.spheres_per_granule(),
+                       .plate_wall = plate_wall,
+                       .plate_area = plate_area},
                       sys, st, loop_wall, heat.get(), out.directory());
 }
 

@@ -15,18 +15,24 @@ int FeedSegments::of(double z) const {
   return std::clamp(static_cast<int>(std::floor(z / length)), 0, count - 1);
 }
 
-FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area) {
+FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area, double z_flight_end,
+                           double annulus_area) {
   FeedSegments s;
   s.length = lead / per_lead;
   s.z_out = z_out;
   s.count = static_cast<int>(std::ceil(z_out / s.length - 1e-9));
   s.volume.assign(static_cast<size_t>(s.count), 0.0);
-  for (int k = 0; k < s.count; ++k)
-    s.volume[k] = channel_area * (std::min((k + 1) * s.length, z_out) - k * s.length);
+  const double z_f = std::min(z_flight_end, z_out);
+  for (int k = 0; k < s.count; ++k) {
+    const double a = k * s.length, b = std::min((k + 1) * s.length, z_out);
+    s.volume[k] = channel_area * std::max(0.0, std::min(b, z_f) - a) +
+                  annulus_area * std::max(0.0, b - std::max(a, z_f));
+  }
   return s;
 }
 
-Cls class_of_wall(const dem::ScrewWalls& sw, int w) {
+Cls class_of_wall(const dem::ScrewWalls& sw, int w, int plate_wall) {
+  if (w == plate_wall) return kPlate;
   if (w == sw.barrel) return kBarrel;
   if (w == sw.screw_root) return kRoot;
   if (w == sw.screw_flight) return kFlight;
@@ -35,7 +41,7 @@ Cls class_of_wall(const dem::ScrewWalls& sw, int w) {
 }
 
 void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem::ScrewWalls& sw,
-                     double bore_radius, bool estimate, FeedState& st) {
+                     double bore_radius, int plate_wall, bool estimate, FeedState& st) {
   const double Rb = bore_radius, seg_len = seg.length, z_out = seg.z_out;
   const int nseg = seg.count;
   const long long next_id = st.next_id;
@@ -55,7 +61,7 @@ void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem:
       z = i >= 0 ? p.x[i].z : z_out;
     }
     const int k = seg.of(z);
-    const int cls = r.wall < 0 ? kGranule : class_of_wall(sw, r.wall);
+    const int cls = r.wall < 0 ? kGranule : class_of_wall(sw, r.wall, plate_wall);
     st.seg_diss[k][cls] += r.dissipated;
     if (!estimate || r.ended || r.overlap <= 0.0) continue;
     const int e = cls == kGranule ? 2 : cls == kBarrel ? 0 : (cls == kRoot || cls == kFlight) ? 1 : -1;

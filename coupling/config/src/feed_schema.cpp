@@ -89,9 +89,38 @@ std::shared_ptr<Schema> feed_run_section() {
   return s;
 }
 
+std::shared_ptr<Schema> outlet_plate_section() {
+  auto s = std::make_shared<Schema>(
+      "The force-controlled annular pressure plate (PHYSICS.md §4.4 option 1, the test stand's spring-loaded "
+      "cone): beyond the flight's end the bore goes on for `chamber_length` and ends in the barrel's flange; "
+      "the plate, a plane across the bore, sits on that flange and is pushed upstream with p x pi (R_b^2 - "
+      "R_s^2); the granules push it open and leave through the gap between plate and flange "
+      "(docs/feed-section.md)");
+  s->quantity("chamber_length", u::kLength, positive(), "mm",
+              "axial length of the bore between the flight's end and the flange (the plate's seat): the "
+              "flight-free chamber where the conveyed granules compact against the plate");
+  s->quantity("max_opening", u::kLength, positive(), "mm",
+              "the plate's travel limit beyond its seat (the cone's stroke): the gap never opens wider");
+  s->quantity("max_speed", u::kVelocity, positive(), "m/s",
+              "the plate moves at v = max_speed (F_set - F)/F_set, at most this fast: a massless plate with "
+              "viscous damping F_set/max_speed (the quasi-static limit of the cone on its spring); slow "
+              "against the granules' speeds, fast against the opening the throughput needs")
+      .defaults_to("0.05 m/s");
+  s->string("material", "plate material (under `materials`); absent: the barrel's, as `check` says")
+      .optional();
+  return s;
+}
+
 std::shared_ptr<Schema> outlet_section() {
   auto s = std::make_shared<Schema>("The outlet.");
   s->quantity("back_pressure", u::kPressure, positive(), "bar", "pressure at the outlet (seed: 36-164 bar)");
+  s->choice("back_pressure_by", {"zone", "plate"},
+            "zone: the seed's EDEM force field, an axial body force on the granules of the last "
+            "`zone_length` of the screw (PHYSICS.md §4.4 option 2); plate: a force-controlled annular plate "
+            "beyond the flight's end that the granules push open (option 1, the test stand's cone; the "
+            "`plate` section)")
+      .defaults_to("zone");
+  s->section("plate", outlet_plate_section(), "the pressure plate (back_pressure_by: plate)").optional();
   s->quantity(
        "zone_length", u::kLength, positive(), "mm",
        "length of the back-pressure zone, the last part of the screw: the granules in it share the axial "
@@ -205,8 +234,13 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
   }
   if (c.has_section("feed_run")) {
     if (!c.has_section("hopper")) c.fail("feed_run", "running the feed section needs the `hopper` section");
-    if (!c.has("outlet.zone_length"))
+    if (c.text("outlet.back_pressure_by") == "plate") {
+      if (!c.has_section("outlet.plate"))
+        c.fail("outlet.back_pressure_by", "`plate` needs the section outlet.plate");
+      if (c.has("outlet.plate.material")) require_material_pair(c, "outlet.plate.material");
+    } else if (!c.has("outlet.zone_length")) {
       c.fail("outlet", "running the feed section needs `zone_length` (the back-pressure zone)");
+    }
     if (!c.has("gravity")) c.fail("feed_run", "running the feed section needs `gravity`");
     if (!(c.si("feed_run.measure_after") < c.si("feed_run.duration")))
       c.fail("feed_run.measure_after",

@@ -49,6 +49,8 @@ struct FeedAnswerSetup {
   size_t bins = 0;             ///< numerics.feed.stationarity_bins
   const char* shape = "sphere";  ///< granules.shape
   int spheres_per_granule = 1;   ///< ids per granule (pellets: one per sphere)
+  int plate_wall = -1;           ///< the outlet plate's DEM wall (back_pressure_by: plate), else -1
+  double plate_area = 0.0;       ///< the plate's annulus pi (R_b^2 - R_s^2) [m^2]
 };
 
 /// The summary.json keys of the run; `loop_wall_s`: the wall time of the (timed) loop. Before the

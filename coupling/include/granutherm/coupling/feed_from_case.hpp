@@ -15,6 +15,12 @@ struct FeedGeometry {
   dem::GrooveParams grooves;
   dem::HopperWindow hopper;
   double conveying_length_m = 0.0;  ///< length after the hopper opening
+  /// outlet.back_pressure_by: plate: the bore ends in a flange (the plate's seat) chamber_length beyond the
+  /// flight's end (flange.z_m); the plate travels at most plate_max_opening_m beyond it, at most
+  /// plate_max_speed_m_s fast
+  bool plate = false;
+  dem::OutletFlange flange;
+  double plate_max_opening_m = 0.0, plate_max_speed_m_s = 0.0;
 };
 
 /// screw.*, barrel.*: z = 0 at the closed upstream end, the hopper window over [0, opening length],
@@ -22,9 +28,10 @@ struct FeedGeometry {
 FeedGeometry read_feed_geometry(const config::ResolvedCase& c);
 
 /// Wall materials of the feed run in the order it adds them: barrel, screw (root and flight), end plate
-/// (barrel.end_plate_material, else the barrel's), hopper.
+/// (barrel.end_plate_material, else the barrel's), hopper, outlet plate.
 struct FeedWallMaterials {
   int barrel = 0, screw = 0, end_plate = 0, hopper = 0;
+  int plate = 0;  ///< outlet.plate.material, else the barrel's (used with back_pressure_by: plate)
 };
 FeedWallMaterials read_feed_wall_materials(const config::ResolvedCase& c);
 

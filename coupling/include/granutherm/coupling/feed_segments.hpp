@@ -20,15 +20,19 @@ struct FeedSegments {
   std::vector<double> volume;
   int of(double z) const;  ///< the segment of axial position z (clamped into the range)
 };
-/// `per_lead` segments per screw lead up to the outlet plane; `channel_area`: the channel's cross-section.
-FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area);
+/// `per_lead` segments per screw lead up to z_out (the outlet plane, or the plate's seat);
+/// `channel_area`: the channel's cross-section up to the flight's end z_flight_end, `annulus_area` beyond it
+/// (the outlet plate's chamber).
+FeedSegments feed_segments(double lead, int per_lead, double z_out, double channel_area,
+                           double z_flight_end = 1e300, double annulus_area = 0.0);
 
-/// The partner class of DEM wall w (hopper walls: any wall not of the screw and barrel).
-Cls class_of_wall(const dem::ScrewWalls& sw, int w);
+/// The partner class of DEM wall w (hopper walls: any wall not of the screw and barrel, nor the outlet
+/// plate; plate_wall -1: none).
+Cls class_of_wall(const dem::ScrewWalls& sw, int w, int plate_wall);
 
 /// The contacts' dissipation since the last reset by segment and partner; with `estimate` also the seed's
 /// estimator, the barrel stress and the fill (one sample, counted in st.samples).
 void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem::ScrewWalls& sw,
-                     double bore_radius, bool estimate, FeedState& st);
+                     double bore_radius, int plate_wall, bool estimate, FeedState& st);
 
 }  // namespace gt::coupling

@@ -20,9 +20,9 @@ struct Departure {
   double T_K;  // temperature on leaving (heat), NaN without heat
 };
 
-// partner classes of the split: granule, barrel (incl. grooves, hopper rim), root, flight, end plate,
-// hopper
-enum Cls { kGranule, kBarrel, kRoot, kFlight, kEndPlate, kHopper, kNumCls };
+// partner classes of the split: granule, barrel (incl. grooves, hopper rim, outlet flange), root, flight,
+// end plate, hopper, outlet plate
+enum Cls { kGranule, kBarrel, kRoot, kFlight, kEndPlate, kHopper, kPlate, kNumCls };
 
 // Everything of the scenario that the DEM checkpoint does not hold and that later steps or the answers
 // depend on: the clocks, the feed's ids, the outlet log, the measurement accumulators. A restart
@@ -49,8 +49,11 @@ struct FeedState {
   std::vector<double> bin_torque;
   std::vector<long long> bin_steps;
   double binned_until = 0.0;
-  double torque_sum = 0.0, zone_force_sum = 0.0;
+  double torque_sum = 0.0, zone_force_sum = 0.0;  // zone_force_sum: the plate's force with the plate
   long long torque_steps = 0;
+  double plate_gap_sum = 0.0;  // the plate's opening beyond its seat, summed over the window's steps [m]
+  double plate_gap_max = 0.0;  // [m]
+  long long plate_closed_steps = 0;  // steps with the plate on its seat
   double mass_left_window = 0.0;
   double particle_steps = 0.0;  // DEM cost
 };
