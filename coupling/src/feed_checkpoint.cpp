@@ -313,9 +313,17 @@ void check_same_case(const config::ResolvedCase& c, const std::vector<KeyValue>&
     if (b == here.size() || (a < saved.size() && saved[a].path < here[b].path))
       throw ConfigError(c.file(), 0, 0, saved[a].path, "(absent)",
                         fmt::format("{}; it had {} = {}", rule, saved[a].path, saved[a].text));
-    if (a == saved.size() || here[b].path < saved[a].path)
-      throw ConfigError(c.file(), 0, 0, here[b].path, here[b].text,
-                        fmt::format("{}; it had no {}", rule, here[b].path));
+    if (a == saved.size() || here[b].path < saved[a].path) {
+      // a key the case does not state but this build defaults: the checkpoint is from an older build
+      const bool newer_default = c.entry(here[b].path).defaulted;
+      throw ConfigError(
+          c.file(), 0, 0, here[b].path, here[b].text,
+          newer_default
+              ? fmt::format("{}; it had no {}: the checkpoint was written by an older build, before "
+                            "this key (default {}) existed; continue it with the build that wrote it",
+                            rule, here[b].path, here[b].text)
+              : fmt::format("{}; it had no {}", rule, here[b].path));
+    }
     if (saved[a].canonical != here[b].canonical)
       throw ConfigError(c.file(), 0, 0, here[b].path, here[b].text,
                         fmt::format("{}; it had {} = {}", rule, saved[a].path, saved[a].text));
