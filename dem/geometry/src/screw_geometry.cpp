@@ -2,6 +2,8 @@
 // Analytic screw and barrel distance functions; the physics and the algorithm are in the header.
 #include "granutherm/dem/geometry/screw_geometry.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -173,6 +175,94 @@ inline bool in_flight_profile(double rho, double zeta, double a, double rt, doub
   }
   if (az < a + rf && rho < r_root + rf) return std::hypot(rho - (r_root + rf), az - (a + rf)) >= rf;
   return false;
+}
+
+/// Is v = P - X (X on a convex edge between the end face, fluid normal +z, and a swept surface, fluid normal
+/// ns) in the edge's normal cone, v = alpha z + beta ns with alpha, beta >= 0? (v is normal to the edge: X is
+/// the closest point of the edge curve.) The coefficients times 1 - (ns.z)^2 > 0 are tested, strictly: on
+/// the cone's boundary the face (v along +z) or the swept piece (v along ns) reports the point, not both.
+inline bool in_edge_cone(const Eigen::Vector3d& v, const Eigen::Vector3d& ns) {
+  const double ve = v.z(), vs = v.dot(ns), cs = ns.z();
+  return ve - cs * vs > 0.0 && vs - cs * ve > 0.0;
+}
+
+/// Is v in the cone of +z, n1 and n2 (the normal cone of a convex vertex where the end face meets two swept
+/// surfaces at a sharp profile corner)? Cramer's rule for v = alpha z + beta n1 + gamma n2.
+inline bool in_vertex_cone(const Eigen::Vector3d& v, const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitZ();
+  const double det = e.dot(n1.cross(n2));
+  if (std::abs(det) < 1e-14) return false;
+  const double al = v.dot(n1.cross(n2)) / det, be = e.dot(v.cross(n2)) / det, ga = e.dot(n1.cross(v)) / det;
+  return al > 0.0 && be > 0.0 && ga > 0.0;
+}
+
+/// Rim curve of an arc piece (radius > 0): the profile point at arc angle t, (cr + r cos t, cz + r sin t),
+/// lies in the plane z_end at the angle delta(t) = de - zeta(t)/c relative to the point P = (rho_p, 0, h).
+/// F(t) = |P - X(t)|^2/2 - const = rho(t)^2/2 - rho_p rho(t) cos delta(t), and its first two derivatives.
+inline double rim_arc_f(const Piece& pc, double rho_p, double de, double c, double t, double& f1,
+                        double& f2) {
+  const double ct = std::cos(t), st = std::sin(t), r = pc.radius;
+  const double fr = pc.ar + r * ct, fz = pc.az + r * st;
+  const double dl = de - fz / c, cd = std::cos(dl), sd = std::sin(dl);
+  const double r1 = -r * st, r2 = -r * ct, d1 = -r * ct / c, d2 = r * st / c;
+  f1 = fr * r1 - rho_p * (r1 * cd - fr * sd * d1);
+  f2 = r1 * r1 + fr * r2 - rho_p * (r2 * cd - 2.0 * r1 * sd * d1 - fr * cd * d1 * d1 - fr * sd * d2);
+  return 0.5 * fr * fr - rho_p * fr * cd;
+}
+
+/// Closest point of an arc piece's rim curve to P: arc angle t* of the minimum of F over the arc's quarter
+/// [t0, t0 + pi/2] (coarse samples, then safeguarded Newton on F' = 0 inside a sign-change bracket, to
+/// machine precision). False if the minimum is at an end of the arc (it belongs to the neighbouring piece).
+inline bool rim_arc_foot(const Piece& pc, double rho_p, double de, double c, double& t_star) {
+  constexpr int kN = 8;
+  const double t0 = std::atan2(pc.wz, pc.wr) - 0.25 * kPi, dt = 0.5 * kPi / kN;
+  double f1, f2, fb = 1e300;
+  int kb = 0;
+  for (int k = 0; k <= kN; ++k) {
+    const double t = t0 + k * dt;
+    const double fr = pc.ar + pc.radius * std::cos(t), fz = pc.az + pc.radius * std::sin(t);
+    const double f = 0.5 * fr * fr - rho_p * fr * std::cos(de - fz / c);
+    if (f < fb) fb = f, kb = k;
+  }
+  const double tb = t0 + kb * dt;
+  rim_arc_f(pc, rho_p, de, c, tb, f1, f2);
+  if (f1 == 0.0) {
+    t_star = tb;
+    return true;
+  }
+  // The minimum lies on the side where F decreases from the best sample.
+  const int kn = f1 > 0.0 ? kb - 1 : kb + 1;
+  if (kn < 0 || kn > kN) return false;  // F decreases out of the arc: the minimum is at its end
+  double lo = std::min(tb, t0 + kn * dt), hi = std::max(tb, t0 + kn * dt);
+  double g1, g2;
+  rim_arc_f(pc, rho_p, de, c, f1 > 0.0 ? lo : hi, g1, g2);
+  double t = 0.5 * (lo + hi);
+  if ((f1 > 0.0 && g1 < 0.0) || (f1 < 0.0 && g1 > 0.0)) {
+    for (int it = 0; it < 100; ++it) {  // safeguarded Newton: bisect where Newton leaves the bracket
+      rim_arc_f(pc, rho_p, de, c, t, g1, g2);
+      if (g1 < 0.0) lo = t;
+      if (g1 > 0.0) hi = t;
+      double tn = g2 > 0.0 ? t - g1 / g2 : 0.5 * (lo + hi);
+      if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+      const bool done = std::abs(tn - t) < 1e-13 || hi - lo < 1e-15 || g1 == 0.0;
+      t = tn;
+      if (done) break;
+    }
+  } else {  // no sign change (two extrema between samples, not expected): golden section on the bracket
+    const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+    for (int it = 0; it < 80; ++it) {
+      const double m1 = hi - gr * (hi - lo), m2 = lo + gr * (hi - lo);
+      if (rim_arc_f(pc, rho_p, de, c, m1, g1, g2) < rim_arc_f(pc, rho_p, de, c, m2, g1, g2)) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
+    }
+    t = 0.5 * (lo + hi);
+  }
+  // Verify: never worse than the best sample.
+  t_star = rim_arc_f(pc, rho_p, de, c, t, g1, g2) <= fb ? t : tb;
+  return true;
 }
 
 void require(bool ok, const std::string& what) {
@@ -362,19 +452,103 @@ void ScrewBarrelGeometry::query_screw(const Eigen::Vector3d& p, double radius, W
     }
   }
   // This turn's flight and the neighbouring one across the channel.
+  const int first_flight = out.size;
   flight_image(rho_p, zeta_p, 0.0, cos_p, sin_p, z_base, radius, skin, out);
   const double other = zeta_p >= 0.0 ? s_.lead_m : -s_.lead_m;
   flight_image(rho_p, zeta_p, other, cos_p, sin_p, z_base, radius, skin, out);
-  // Flat end face of the flight in the plane z = z_end (its edges are not rounded and give no contact).
+  // Flat end face of the flight in the plane z = z_end: for a centre beyond z_end whose projection lies in
+  // the face, and for a centre inside the flight within reach below z_end when the face is its nearest
+  // boundary (negative distance: a granule that has sunk in through the face or the knife edge is pushed
+  // back out through the face).
   const double d_end = p.z() - s_.z_end_m;
-  if (d_end >= 0.0 && d_end - radius < skin) {
+  if (d_end - radius < skin && d_end > -reach && p.z() >= s_.z_start_m) {
     double zeta_e = s_.z_end_m - z0_ - c_ * psi_p;
     zeta_e -= s_.lead_m * std::nearbyint(zeta_e / s_.lead_m);
-    if (in_flight_profile(rho_p, zeta_e, a, s_.tip_edge_radius_m, rf, r_root_, r_tip_)) {
+    const double rt = s_.tip_edge_radius_m;
+    bool face = d_end >= 0.0;
+    if (!face && in_flight_profile(rho_p, zeta_p, a, rt, rf, r_root_, r_tip_)) {
+      face = true;
+      for (int i = first_flight; i < out.size; ++i) {
+        if (out.items[i].distance < 0.0 && -out.items[i].distance < -d_end) face = false;
+      }
+    }
+    if (face && in_flight_profile(rho_p, zeta_e, a, rt, rf, r_root_, r_tip_)) {
       const Eigen::Vector3d x(p.x(), p.y(), s_.z_end_m);
       push(out, x, Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(-omega_ * x.y(), omega_ * x.x(), 0.0), d_end,
            radius, SurfaceId::screw_flight_end);
     }
+  }
+  // The face's rim (convex edge with the swept surfaces): only within reach of the plane z_end.
+  if (std::abs(d_end) < reach && rho_p + reach >= r_root_ && p.z() >= s_.z_start_m)
+    flight_rim(p, rho_p, psi_p, cos_p, sin_p, radius, skin, out);
+}
+
+void ScrewBarrelGeometry::flight_rim(const Eigen::Vector3d& p, double rho_p, double psi_p, double cos_p,
+                                     double sin_p, double radius, double skin, WallContacts& out) const {
+  const double reach = radius + skin;
+  const double h = p.z() - s_.z_end_m;
+  // Angle (relative to the point) where the flight centre helicoid z0 + c psi reaches z_end, reduced like the
+  // end face's zeta (the one end within half a turn); profile point zeta lies on the rim at de - zeta/c.
+  double raw = s_.z_end_m - z0_ - c_ * psi_p;
+  raw -= s_.lead_m * std::nearbyint(raw / s_.lead_m);
+  const double de = raw / c_;
+  // The rim spans |delta - de| <= (a + r_f)/|c|; horizontal distance >= rho_p sin(angular gap).
+  const double gap = std::abs(de) - (half_b_ + s_.root_fillet_radius_m) / std::abs(c_);
+  if (gap > 0.0 && (gap >= 0.5 * kPi ? rho_p : rho_p * std::sin(gap)) > reach) return;
+  const Eigen::Vector3d pl(rho_p, 0.0, h);  // the point in its own frame (angle 0, plane z_end at 0)
+  auto report = [&](const Eigen::Vector3d& xl, const Eigen::Vector3d& n_on_edge) {
+    const Eigen::Vector3d v = pl - xl;
+    const double d = v.norm();
+    if (d - radius >= skin) return;
+    const Eigen::Vector3d nl = d > 0.0 ? Eigen::Vector3d(v / d) : n_on_edge;
+    const Eigen::Vector3d x(xl.x() * cos_p - xl.y() * sin_p, xl.x() * sin_p + xl.y() * cos_p, s_.z_end_m);
+    const Eigen::Vector3d n(nl.x() * cos_p - nl.y() * sin_p, nl.x() * sin_p + nl.y() * cos_p, nl.z());
+    push(out, x, n, Eigen::Vector3d(-omega_ * x.y(), omega_ * x.x(), 0.0), d, radius,
+         SurfaceId::screw_flight_end_edge);
+  };
+  // Rim point at profile radius fr and relative angle dl, swept surface's profile normal (gr, gz).
+  auto edge = [&](double fr, double dl, double gr, double gz) {
+    const double sd = std::sin(dl), cd = std::cos(dl);
+    const Eigen::Vector3d xl(fr * cd, fr * sd, 0.0);
+    const Eigen::Vector3d ns = sweep_normal(gr, gz, fr, sd, cd, c_);
+    if (in_edge_cone(pl - xl, ns)) report(xl, (ns + Eigen::Vector3d::UnitZ()).normalized());
+  };
+  const double reach2 = reach * reach - h * h;  // the horizontal distance must be below sqrt(reach2)
+  for (const Piece& pc : pieces_) {
+    // Lower bounds of the horizontal distance: |rho_p - rho_X|, and rho_p sin(angular gap) (the piece's rim
+    // spans the angles de - zeta/c, zeta in [zeta_min, zeta_max]).
+    const double gr = std::max(pc.rho_min - rho_p, rho_p - pc.rho_max);
+    if (gr > 0.0 && gr * gr >= reach2) continue;
+    const double a0 = de - pc.zeta_max / c_, a1 = de - pc.zeta_min / c_;
+    const double ga = std::max({std::min(a0, a1), -std::max(a0, a1), 0.0});
+    if (ga > 0.0) {
+      const double gh = ga >= 0.5 * kPi ? rho_p : rho_p * std::sin(ga);
+      if (gh * gh >= reach2) continue;
+    }
+    if (!pc.arc && pc.nz != 0.0) {
+      // Flank: radial segment at the angle of zeta = +-a; foot rho_p cos(dl) (closed form).
+      const double dl = de - pc.az / c_;
+      const double lam = rho_p * std::cos(dl) - pc.ar;
+      if (lam >= 0.0 && lam <= pc.len) edge(pc.ar + lam, dl, 0.0, pc.nz);
+    } else if (!pc.arc) {
+      // Tip: arc of the circle R_tip over the angles of |zeta| <= a - r_t; foot at the point's own angle.
+      if (std::min(a0, a1) <= 0.0 && std::max(a0, a1) >= 0.0 && rho_p > 0.0) edge(r_tip_, 0.0, 1.0, 0.0);
+    } else if (pc.radius > 0.0) {
+      // Tip edge or root fillet: both rho and the angle vary along the rim curve; 1-D minimisation.
+      double t;
+      if (!rim_arc_foot(pc, rho_p, de, c_, t)) continue;
+      const double ct = std::cos(t), st = std::sin(t), sg = pc.convex ? 1.0 : -1.0;
+      edge(pc.ar + pc.radius * ct, de - (pc.az + pc.radius * st) / c_, sg * ct, sg * st);
+    } else if (pc.convex) {
+      // Sharp tip corner (r_t = 0): the rim is a vertex where the face meets the tip and the flank; its
+      // normal cone is spanned by the three faces' normals.
+      const double dl = de - pc.az / c_, sd = std::sin(dl), cd = std::cos(dl);
+      const Eigen::Vector3d xl(pc.ar * cd, pc.ar * sd, 0.0);
+      const Eigen::Vector3d n1 = sweep_normal(pc.wr, 0.0, pc.ar, sd, cd, c_);
+      const Eigen::Vector3d n2 = sweep_normal(0.0, pc.wz, pc.ar, sd, cd, c_);
+      if (in_vertex_cone(pl - xl, n1, n2)) report(xl, (n1 + n2 + Eigen::Vector3d::UnitZ()).normalized());
+    }
+    // A sharp root corner (r_f = 0) is a concave vertex of the rim: no point has its nearest point there.
   }
 }
 

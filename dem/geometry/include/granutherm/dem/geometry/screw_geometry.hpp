@@ -29,6 +29,19 @@
 // reports a contact only if its foot lies inside the piece (its Voronoi region), so convex edges give one
 // contact and concave corners (sharp or filleted) may give two. Both flight images bracketing the point (this
 // turn and the next) are tested.
+// Flight end. The flight solid is the swept solid cut by the half-space z <= z_end: swept feet beyond z_end
+// are dropped, and the end face is the plane z_end over the profile region (profile point zeta at the angle
+// psi_e - zeta/c, where the centre helicoid reaches z0 + c psi_e = z_end, reduced like the point's zeta). The
+// face reports a point beyond z_end that projects into it, and a centre inside the flight within reach below
+// z_end whose nearest boundary it is (negative distance: a sunk-in granule is pushed back out through the
+// face). Its rim, where it meets the swept surfaces, is a convex edge everywhere (a knife edge of the helix
+// angle at the trailing flank, nearly flat at the pushing one): each profile piece maps to a rim curve in the
+// plane (flanks: radial segments, tip: an arc of R_tip, both closed form; tip edges and fillets: 1-D minimum
+// of |P - X(t)|^2 over the arc angle, samples then safeguarded Newton to machine precision; a sharp tip
+// corner is a vertex). The rim reports (distance |P - X*|, normal (P - X*)/|P - X*|) iff P - X* lies strictly
+// inside the normal cone of +z and the swept surface's normal at X* (of both swept normals at a vertex):
+// exactly where neither the face nor the swept piece claims the point, so the distance is continuous (and C1
+// outside).
 //
 // Barrel. Bore cylinder R_b (fluid inside). Optional grooves over [z_begin, z_end]: n rectangular grooves of
 // circumferential width w at the bore (angular half-width beta = w/(2 R_b)) and depth d_g, axial or helical
@@ -199,6 +212,8 @@ class ScrewBarrelGeometry {
  private:
   void flight_image(double rho_p, double zeta_p, double shift, double cos_p, double sin_p, double z_base,
                     double radius, double skin, WallContacts& out) const;
+  void flight_rim(const Eigen::Vector3d& p, double rho_p, double psi_p, double cos_p, double sin_p,
+                  double radius, double skin, WallContacts& out) const;
   void grooves(const Eigen::Vector3d& p, double rho, double theta, double radius, double skin,
                WallContacts& out, bool& bore_in_groove) const;
   void hopper_rim(const Eigen::Vector3d& p, double rho, double radius, double skin, WallContacts& out) const;
