@@ -228,11 +228,14 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
                                                           .flight_wall = sw.screw_flight});
   }
 
-  // 4. Initial fill: random sequential addition in the channel, a loose start that the pressure compacts
-  // (fill_channel); then the hopper's first flood feed.
+  // 4. Initial fill: random sequential addition in the channel (and the plate's chamber), a loose start that
+  // the pressure compacts (fill_channel); then the hopper's first flood feed.
   if (!restarting && c.text("feed_run.initial_fill") == "channel")
     fill_channel(sys, geo,
-                 {.bore_radius = Rb, .root_radius = Rs, .z_out = z_out, .area = derived.channel_area_m2},
+                 {.bore_radius = Rb,
+                  .root_radius = Rs,
+                  .z_out = plate ? z_seat : z_out,
+                  .area = derived.channel_area_m2},
                  source, st, heat.get());
   st.prefilled = st.next_id;
   // Flood feed: granules at rest in a layer under the fill level, wherever they do not overlap.

@@ -26,7 +26,9 @@ namespace {
 
 constexpr uint8_t kNoShift = 13;     // code of (0,0,0)
 constexpr uint8_t kNoSurface = 255;  // wall slot of a plane/cylinder wall (no SurfaceId)
-static_assert(static_cast<int>(SurfaceId::count) == 18, "screw_wall_of_surface_ has 18 entries");
+constexpr int kSurfaceCount = static_cast<int>(SurfaceId::count);
+static_assert(kSurfaceCount == 18, "screw_wall_of_surface_ has 18 entries");
+static_assert(kSurfaceCount <= 32, "screw_neighbours' masks are 32 bits");
 
 inline Eigen::Vector3d to_eigen(const Vec3& v) {
   return {v.x, v.y, v.z};
@@ -116,7 +118,7 @@ void screw_candidates(const ScrewBarrelGeometry& g, const Vec3& x, double r, dou
   if (!g.may_touch(to_eigen(x), r, phi, skin)) return;
   WallContacts wc;
   g.query(to_eigen(x), r, phi, wc, skin);
-  std::array<uint8_t, 16> seen{};
+  std::array<uint8_t, kSurfaceCount> seen{};
   uint32_t reported = 0, extra = 0;
   for (const WallContact& c : wc) {
     const int k = static_cast<int>(c.surface);
@@ -126,7 +128,7 @@ void screw_candidates(const ScrewBarrelGeometry& g, const Vec3& x, double r, dou
     extra |= screw_neighbours(c.surface);
   }
   extra &= ~reported;
-  for (int k = 0; k < 16 && out.n < 64; ++k)
+  for (int k = 0; k < kSurfaceCount && out.n < 64; ++k)
     if (extra & (1u << k)) out.surf[out.n] = static_cast<uint8_t>(k), out.occ[out.n] = 0, ++out.n;
 }
 
@@ -1073,7 +1075,7 @@ void System::compute_forces_t() {
           queried = p;
           // the first screw slot of p checks that every touching result has a slot
           if (s == static_cast<size_t>(gwstart_[p]) || WSF[s - 1] == kNoSurface) {
-            std::array<uint8_t, 16> seen{};
+            std::array<uint8_t, kSurfaceCount> seen{};
             for (int k = 0; k < wc.size; ++k) {
               const uint8_t sf = static_cast<uint8_t>(wc.items[k].surface), oc = seen[sf]++;
               if (!(wc.items[k].gap < 0.0)) continue;
