@@ -120,8 +120,17 @@ void print_answers(const io::Json& s) {
                  s.at("specific_drive_power_J_per_g").as_double());
     else
       fmt::print("  specific drive power      - ({})\n", s.at("specific_drive_power_note").as_string());
-    fmt::print("  outlet zone               mean force {:.4g} N of the set {:.4g} N (p x channel area)\n",
-               f.at("outlet_zone_force_mean_N").as_double(), f.at("outlet_zone_force_set_N").as_double());
+    if (f.contains("outlet_plate_force_mean_N"))
+      fmt::print(
+          "  outlet plate              mean force {:.4g} N of the set {:.4g} N (p x annulus), mean {:.4g} "
+          "bar; opening mean {:.3g} mm, max {:.3g} mm, closed {:.0f} % of the window\n",
+          f.at("outlet_plate_force_mean_N").as_double(), f.at("outlet_plate_force_set_N").as_double(),
+          f.at("outlet_plate_pressure_mean_bar").as_double(),
+          f.at("outlet_plate_opening_mean_mm").as_double(), f.at("outlet_plate_opening_max_mm").as_double(),
+          100.0 * f.at("outlet_plate_closed_fraction").as_double());
+    else
+      fmt::print("  outlet zone               mean force {:.4g} N of the set {:.4g} N (p x channel area)\n",
+                 f.at("outlet_zone_force_mean_N").as_double(), f.at("outlet_zone_force_set_N").as_double());
     if (f.contains("large_overlaps") && f.at("large_overlaps").at("contact_steps").as_int() > 0) {
       const auto& lo = f.at("large_overlaps");
       fmt::print(

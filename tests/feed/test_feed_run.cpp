@@ -27,6 +27,7 @@ namespace {
 
 const std::string kCase = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw.yaml";
 const std::string kPellets = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_pellets.yaml";
+const std::string kPlate = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_plate.yaml";
 
 fs::path path_of(const std::string& name) {
   return fs::temp_directory_path() / ("gt_test_feed_" + name + "_" + std::to_string(getpid()));
@@ -243,4 +244,48 @@ TEST(FeedRun, FullZoneForceAppliesTheSetForce) {
             1e-3 * full.at("energy_ledger_J").at("drive_work").as_double());
   const gt::io::Json limited = run_ok("zone_limited");
   EXPECT_LT(limited.at("feed_section").at("outlet_zone_force_mean_N").as_double(), 0.99 * set);
+}
+
+// outlet.back_pressure_by: plate (PHYSICS.md §4.4 option 1; tests/data/cases/tiny_screw_plate.yaml): the
+// granules conveyed past the flight's end fill the chamber, push the plate off its seat and leave through the
+// gap, each logged beyond the seat and outside the bore radius; the plate stays within its stops; its
+// friction is a partner of the split, which still sums to the dissipation; the machine's ledger closes with
+// the plate's work as the outlet work (the zone does nothing).
+TEST(FeedRun, PlatePushedOpenLetsTheGranulesOutThroughTheGap) {
+  const gt::io::Json s = run_ok("plate", "", kPlate);
+  const auto& f = s.at("feed_section");
+  EXPECT_EQ(f.at("back_pressure_by").as_string(), "plate");
+  const double Rb = 0.0151, Rs = 0.015 - 0.0055;
+  EXPECT_NEAR(f.at("outlet_plate_area_m2").as_double(), std::numbers::pi * (Rb * Rb - Rs * Rs), 1e-12);
+  EXPECT_NEAR(f.at("outlet_plate_force_set_N").as_double(), 1e3 * f.at("outlet_plate_area_m2").as_double(),
+              1e-9);
+  EXPECT_GT(f.at("outlet_plate_force_mean_N").as_double(), 0.0);
+  EXPECT_GT(f.at("outlet_plate_opening_max_mm").as_double(), 0.0);
+  EXPECT_LE(f.at("outlet_plate_opening_max_mm").as_double(), 8.0);
+  EXPECT_GE(f.at("outlet_plate_opening_mean_mm").as_double(), 0.0);
+  EXPECT_FALSE(f.contains("outlet_zone_force_mean_N"));
+  EXPECT_GT(s.at("throughput_kg_per_h").as_double(), 0.0);
+  // every granule left through the gap: beyond the seat (z_end 50 mm + chamber 8 mm), outside the bore
+  const int rows = outlet_rows("plate");
+  EXPECT_GT(rows, 0);
+  std::ifstream csv(path_of("plate") / "outlet_granules.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    double v[6];
+    for (double& x : v) {
+      std::getline(ls, cell, ',');
+      x = std::stod(cell);
+    }
+    EXPECT_GT(v[5], 0.058) << line;
+    EXPECT_GE(std::hypot(v[3], v[4]), Rb - 1e-6) << line;  // the log has 6 digits
+  }
+  const auto& partner = s.at("power_by_partner_W");
+  EXPECT_TRUE(partner.contains("outlet_plate"));
+  const auto& e = s.at("energy_ledger_J");
+  EXPECT_NEAR(sum_of(partner) * f.at("window_s").as_double(), e.at("dissipated").as_double(),
+              1e-9 * e.at("dissipated").as_double());
+  EXPECT_LT(std::abs(e.at("residual").as_double()), 1e-3 * e.at("drive_work").as_double());
 }
