@@ -4,11 +4,13 @@
 // The steps:
 //   1. materials, granule sizes, time step; the analytic screw and barrel as four DEM walls;
 //   2. the hopper: vertical walls on the opening's edges, clipped to outside the bore, and a lid;
-//   3. the outlet: the outlet plane z_out = z_end - d_max, one granule diameter before the flight's end (so
-//      no granule reaches the flight's end face, whose edges the geometry does not model; pellets: the
-//      diameter of their bounding sphere); the back-pressure zone [z_out - zone_length, z_out), whose
-//      granules share the axial force -p A_channel by mass (A_channel: the annulus less the flight; pellets
-//      by their centre of mass); granules whose centre (of mass) passes z_out leave and are logged;
+//   3. the outlet, by outlet.back_pressure_by: zone: the outlet plane z_out = z_end - d_max, one granule
+//      diameter before the flight's end (pellets: the diameter of their bounding sphere); the back-pressure
+//      zone [z_out - zone_length, z_out), whose granules share the axial force -p A_channel by mass
+//      (A_channel: the annulus less the flight; pellets by their centre of mass); granules whose centre (of
+//      mass) passes z_out leave and are logged. plate: a flight-free chamber after the flight's end, the bore
+//      ending in the barrel's flange at z_seat; a servo plane (the plate) seated there, pushed upstream with
+//      p pi (R_b^2 - R_s^2); granules leave through the gap between plate and flange (docs/feed-section.md);
 //   4. the channel starts empty or filled (a loose random sequential addition), the hopper is flood-fed by
 //      overlap-free insertion of granules at rest up to the fill level (feed_insertion.cpp);
 //   5. time loop; from `measure_after` on: torque every step, contacts every sample (power by segment,
