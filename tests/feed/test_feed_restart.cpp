@@ -127,6 +127,25 @@ TEST(FeedRestart, PelletRunContinuesBitIdentically) {
   fs::remove_all(straight), fs::remove_all(part);
 }
 
+// The same with the outlet plate (tests/data/cases/tiny_screw_plate.yaml): the plate's position, velocity,
+// servo target and stops and the window's plate statistics continue bit for bit (T = 300 ms, the part run to
+// 297 ms; granules leave through the gap from ~289 ms on).
+TEST(FeedRestart, PlateRunContinuesBitIdentically) {
+  const std::string plate = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_plate.yaml";
+  const std::string full = "--set 'output.frame_interval=50 ms'";
+  const std::string part_run = full + " --set 'feed_run.duration=297 ms'";
+  const fs::path straight = scratch("plate_straight"), part = scratch("plate_part");
+  ASSERT_EQ(run(straight, full, plate).code, 0);
+  const gt::test::Result h = run(part, part_run, plate);
+  ASSERT_EQ(h.code, 0) << h.output;
+  const std::string before = text_of(part / "outlet_granules.csv");
+  EXPECT_GT(std::count(before.begin(), before.end(), '\n'), 1) << before;
+  const gt::test::Result r = run(part, full + " --restart " + (part / "checkpoint.bin").string(), plate);
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_answers(straight, part, true);
+  fs::remove_all(straight), fs::remove_all(part);
+}
+
 // A run with heat (tests/data/cases/tiny_screw_heat.yaml: coupled granules, barrel with cooling bores,
 // thermocouples, the bridge at the end): the temperatures of the outlet log, the barrel field, the bridge's
 // history and every answer continue bit for bit.
