@@ -176,6 +176,7 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
   auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name) {
     dem::Wall w = dem::Wall::plane(point, normal, hopper_mat, name);
     w.clip_bore_radius = Rb;
+    w.clip_z_max = z_end;  // not in the plate's gap, which lies outside the bore radius too
     hopper_walls.push_back(sys.add_wall(w));
   };
   hopper_wall({half_w, 0, 0}, {-1, 0, 0}, "hopper_side_right");

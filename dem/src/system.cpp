@@ -145,7 +145,8 @@ inline double plane_distance(const Wall& W, const Vec3& x) {
   const double d = dot(x - W.point, W.normal);
   if (W.clip_bore_radius > 0.0) {
     const Vec3 foot = x - d * W.normal;
-    if (!(foot.y > 0.0 && foot.x * foot.x + foot.y * foot.y > W.clip_bore_radius * W.clip_bore_radius))
+    if (!(foot.y > 0.0 && foot.x * foot.x + foot.y * foot.y > W.clip_bore_radius * W.clip_bore_radius) ||
+        x.z > W.clip_z_max)
       return std::numeric_limits<double>::infinity();
   }
   return d;

@@ -37,9 +37,9 @@ namespace gt::dem {
 namespace {
 
 constexpr char kMagic[9] = "GTDEMSYS";
-constexpr uint32_t kVersion =
-    5;  // 2: wall-slot overlaps (ContactSlots); 3: zone mass; 4: large overlaps;
-        // 5: surface ids renumbered (barrel_flange, screw_flight_end_edge), servo stops
+constexpr uint32_t kVersion = 5;  // 2: wall-slot overlaps (ContactSlots); 3: zone mass; 4: large overlaps;
+                                  // 5: surface ids renumbered (barrel_flange, screw_flight_end_edge), servo
+                                  // stops, hopper walls clipped in z
 constexpr uint8_t kNoSurface = 255;  // as in system.cpp
 constexpr int kShiftCodes = 27;
 constexpr int kSurfaces = 18;
@@ -56,7 +56,7 @@ constexpr int kSurfaces = 18;
 GT_CKPT_SIZE(System, 2744);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
-GT_CKPT_SIZE(Wall, 208);
+GT_CKPT_SIZE(Wall, 216);
 GT_CKPT_SIZE(SystemConfig, 128);
 GT_CKPT_SIZE(Box, 56);
 GT_CKPT_SIZE(ContactModel, 24);
@@ -248,7 +248,7 @@ void System::save_checkpoint(std::ostream& out) const {
   for (const Wall& W : walls_) {
     write3(w, W.point), write3(w, W.normal), w.pod(W.radius), write3(w, W.velocity), write3(w, W.omega);
     w.boolean(W.servo), w.pod(W.servo_target_force), w.pod(W.servo_vmax), w.pod(W.servo_kp);
-    w.pod(W.clip_bore_radius), w.pod(W.servo_offset_min), w.pod(W.servo_offset_max);
+    w.pod(W.clip_bore_radius), w.pod(W.servo_offset_min), w.pod(W.servo_offset_max), w.pod(W.clip_z_max);
   }
   w.vec(wall_point_at_rebuild_), w.vec(wall_force_), w.vec(wall_moment_);
 
@@ -411,6 +411,7 @@ void System::restore_checkpoint(std::istream& in) {
     W.clip_bore_radius = r.pod<double>("wall.clip_bore_radius");
     W.servo_offset_min = r.pod<double>("wall.servo_offset_min");
     W.servo_offset_max = r.pod<double>("wall.servo_offset_max");
+    W.clip_z_max = r.pod<double>("wall.clip_z_max");
   }
   const auto nwu = static_cast<size_t>(nw);
   r.vec(t.wall_point_at_rebuild_, "wall_point_at_rebuild", nwu);

@@ -103,9 +103,10 @@ std::shared_ptr<Schema> outlet_plate_section() {
               "the plate's travel limit beyond its seat (the cone's stroke): the gap never opens wider");
   s->quantity("max_speed", u::kVelocity, positive(), "m/s",
               "the plate moves at v = max_speed (F_set - F)/F_set, at most this fast: a massless plate with "
-              "viscous damping F_set/max_speed (the quasi-static limit of the cone on its spring); slow "
-              "against the granules' speeds, fast against the opening the throughput needs")
-      .defaults_to("0.05 m/s");
+              "viscous damping F_set/max_speed (the quasi-static limit of the cone on its spring); fast "
+              "against the opening the throughput needs: at 0.05 m/s the quickstart's plate opened too "
+              "slowly and the conveyed granules crushed in the closed chamber")
+      .defaults_to("0.5 m/s");
   s->string("material", "plate material (under `materials`); absent: the barrel's, as `check` says")
       .optional();
   return s;

@@ -78,6 +78,9 @@ struct Wall {
   /// plane lies outside the cylinder rho = clip_bore_radius about the world z axis and at y > 0, i.e. above
   /// the barrel bore; a granule inside the bore never touches it. 0: the whole plane acts.
   double clip_bore_radius = 0.0;  ///< [m]
+  /// A clipped (hopper) plane also ignores granule centres beyond z = clip_z_max (the feed section's outlet
+  /// gap lies outside the bore too, downstream of the hopper) [m].
+  double clip_z_max = 1e300;
 
   static Wall plane(Vec3 point, Vec3 normal, int material, std::string name = "plane");
   static Wall cylinder(Vec3 point, Vec3 axis, double radius, bool granules_inside, int material,
