@@ -129,11 +129,11 @@ TEST(FeedRestart, PelletRunContinuesBitIdentically) {
 
 // The same with the outlet plate (tests/data/cases/tiny_screw_plate.yaml): the plate's position, velocity,
 // servo target and stops and the window's plate statistics continue bit for bit (T = 300 ms, the part run to
-// 297 ms; granules leave through the gap from ~289 ms on).
+// 299 ms; granules leave through the gap at ~298 and ~300 ms).
 TEST(FeedRestart, PlateRunContinuesBitIdentically) {
   const std::string plate = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_plate.yaml";
   const std::string full = "--set 'output.frame_interval=50 ms'";
-  const std::string part_run = full + " --set 'feed_run.duration=297 ms'";
+  const std::string part_run = full + " --set 'feed_run.duration=299 ms'";
   const fs::path straight = scratch("plate_straight"), part = scratch("plate_part");
   ASSERT_EQ(run(straight, full, plate).code, 0);
   const gt::test::Result h = run(part, part_run, plate);
