@@ -269,6 +269,8 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
     feed["outlet_zone_force_mean_N"] = st.zone_force_sum / steps;
   }
   feed["annulus_area_m2"] = annulus;
+  // rolling indicator: the granules' (pellets': the bodies') mean |omega| in the bore, over the samples
+  feed["granule_angular_speed_mean_rad_s"] = st.spin_sum / ns;
   feed["helix_angle_barrel_deg"] = derived.helix_angle_barrel_rad * 180.0 / kPi;
   feed["helix_angle_mean_deg"] = derived.helix_angle_mean_rad * 180.0 / kPi;
   feed["dem_particle_steps"] = st.particle_steps;

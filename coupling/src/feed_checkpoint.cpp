@@ -33,7 +33,7 @@ namespace {
 // The ledger is written field by field: a member added to it must be added here too.
 static_assert(sizeof(dem::EnergyLedger) == 8 * sizeof(double) + 2 * sizeof(std::vector<double>),
               "EnergyLedger changed: update write_ledger/read_ledger");
-static_assert(sizeof(FeedState) == 480, "FeedState changed: update write_state/read_state and kFeedVersion");
+static_assert(sizeof(FeedState) == 488, "FeedState changed: update write_state/read_state and kFeedVersion");
 
 // The feed checkpoint file (docs/restart.md): "GTFEEDCK", u32 version, u32 byte-order mark, i64 step,
 // f64 time, i32 threads, the case's fingerprint (u64 count, then path, canonical value and user text of
@@ -186,7 +186,7 @@ void write_state(Writer& w, const FeedState& s) {
   w.vec(s.bin_torque), w.vec(s.bin_steps), w.pod(s.binned_until);
   w.pod(s.torque_sum), w.pod(s.zone_force_sum), w.pod(s.torque_steps), w.pod(s.mass_left_window);
   w.pod(s.particle_steps);
-  w.pod(s.plate_gap_sum), w.pod(s.plate_gap_max), w.pod(s.plate_closed_steps);
+  w.pod(s.plate_gap_sum), w.pod(s.plate_gap_max), w.pod(s.plate_closed_steps), w.pod(s.spin_sum);
   w.hash();
 }
 
@@ -226,6 +226,7 @@ FeedState read_state(Reader& r) {
   s.particle_steps = r.pod<double>("particle_steps");
   s.plate_gap_sum = r.pod<double>("plate_gap_sum"), s.plate_gap_max = r.pod<double>("plate_gap_max");
   s.plate_closed_steps = r.pod<long long>("plate_closed_steps");
+  s.spin_sum = r.pod<double>("spin_sum");
   r.hash("FEED");
   return s;
 }

@@ -72,21 +72,29 @@ void sample_contacts(const dem::System& sys, const FeedSegments& seg, const dem:
   for (int k = 0; k < nseg; ++k)
     for (int e = 0; e < 3; ++e)
       if (nx[k][e] > 0) st.seg_est[k][e] += sv[k][e] * sf[k][e] / static_cast<double>(nx[k][e]);
+  // fill, and the granules' mean angular speed (a rolling indicator; a pellet's spheres carry its omega)
   const dem::RigidBodies& bodies = sys.bodies();
+  double spin = 0.0;
+  long long spinning = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.body[i] >= 0) {  // a pellet once, at its centre of mass, with its (template) volume
       const int b = p.body[i];
       if (p.id[i] != bodies.first_sphere_id(b)) continue;
       const dem::Vec3 x = bodies.position(b);
-      if (std::hypot(x.x, x.y) < Rb && x.z < z_out)
+      if (std::hypot(x.x, x.y) < Rb && x.z < z_out) {
         st.seg_fill[seg.of(x.z)] +=
             bodies.mass(b) / sys.materials()[p.material[i]].density / seg.volume[seg.of(x.z)];
+        spin += dem::norm(p.omega[i]), ++spinning;
+      }
       continue;
     }
-    if (std::hypot(p.x[i].x, p.x[i].y) < Rb && p.x[i].z < z_out)
+    if (std::hypot(p.x[i].x, p.x[i].y) < Rb && p.x[i].z < z_out) {
       st.seg_fill[seg.of(p.x[i].z)] +=
           4.0 / 3.0 * kPi * std::pow(p.radius[i], 3) / seg.volume[seg.of(p.x[i].z)];
+      spin += dem::norm(p.omega[i]), ++spinning;
+    }
   }
+  if (spinning > 0) st.spin_sum += spin / static_cast<double>(spinning);
   ++st.samples;
 }
 

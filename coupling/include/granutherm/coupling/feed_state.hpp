@@ -54,6 +54,7 @@ struct FeedState {
   double plate_gap_sum = 0.0;  // the plate's opening beyond its seat, summed over the window's steps [m]
   double plate_gap_max = 0.0;  // [m]
   long long plate_closed_steps = 0;  // steps with the plate on its seat
+  double spin_sum = 0.0;  // sum over samples of the granules' mean angular speed in the barrel [rad/s]
   double mass_left_window = 0.0;
   double particle_steps = 0.0;  // DEM cost
 };
