@@ -92,6 +92,11 @@ TEST(FeedRun, ConveysWithBarrelFrictionAndNotWithoutItLedgerCloses) {
 
   // The outlet log: one row per granule that left.
   EXPECT_EQ(outlet_rows("friction"), s.at("granules").at("left").as_int());
+  // The rolling indicator: a mean |omega| of the granules, above zero and below that of a granule rolling on
+  // the barrel without slip at the full surface speed, omega_screw R_b / r (300 rpm, 15.1 mm, 1.9 mm).
+  const double spin = s.at("feed_section").at("granule_angular_speed_mean_rad_s").as_double();
+  EXPECT_GT(spin, 0.0);
+  EXPECT_LT(spin, 2.0 * std::numbers::pi * 5.0 * 15.1 / 1.9);
 
   // Frictionless barrel (and hopper and end plate: the same material pair): nothing conveys.
   const gt::io::Json f = run_ok("frictionless", "--set 'interactions[1].sliding_friction=0'");

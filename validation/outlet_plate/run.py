@@ -110,6 +110,10 @@ def main():
          pf["large_overlaps"]["contact_steps"]),
     ]
     bf = p.get("block_flow", {})
+    # the plate's chamber: the last segment (the segments run to the seat; the chamber is shorter than a lead)
+    ch = pf["segments"][-1]
+    ch_w = ch["power_by_partner_W"]
+    ch_total = sum(ch_w.values())
 
     # plot: the outlet force of each model and the plate's opening
     tz, tp = timeseries(zone_out), timeseries(plate_out)
@@ -153,10 +157,16 @@ def main():
            "- The plate does almost no net work: at a steady opening the granules' force on it does no work on "
            "average; the p V work that the zone books as outlet work is dissipated instead, by the granules "
            "squeezed through the gap (plate, flange and granule contacts) and in the compacted chamber.",
-           "- With the plate the screw conveys more and draws more power at the same set pressure. The "
-           "mechanism is not analysed here: the zone's body force acts on the granules inside the last "
-           "part of the channel, against the flight, while the plate's pressure reaches the channel only "
-           "through the chamber's bed.",
+           "- With the plate the screw conveys more and draws more power at the same set pressure. "
+           f"{ch_total:.0f} W of the plate run's {p['drive_power_W']:.0f} W are dissipated in the chamber "
+           f"({ch['z_begin_m'] * 1e3:.0f}-{ch['z_end_m'] * 1e3:.0f} mm, solid fraction {ch['solid_fraction']:.2f}, "
+           f"barrel normal stress {ch['barrel_normal_stress_Pa'] * 1e-5:.1f} bar): "
+           + ", ".join(f"{k} {v:.0f} W" for k, v in ch_w.items() if v >= 0.5)
+           + ". The turning root and the flight's end shear the compacted bed there; the chamber is a "
+           "modelling choice (`outlet.plate.chamber_length`) standing in for the space between the screw's tip "
+           "and the cone, so this part of the drive power depends on it. Why the throughput is higher is not "
+           "analysed here: the zone's body force acts on every granule in the last part of the channel, loose "
+           "or packed, while the plate's pressure reaches the channel only through the chamber's bed.",
            "- At the full 36 bar the hysteretic PA6 contacts reach overlaps of up to the fraction in the table: "
            "the law's plastic flattening, far beyond its small-strain basis; the case's overlap guard is "
            "therefore 80 % of the radius (quickstart: 45 %).", "",
