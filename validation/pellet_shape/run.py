@@ -11,7 +11,9 @@ elliptical.yaml: L/D 1, a/b = 1.25, equal pellet volume and mass), and checks th
   - drive power: elliptical >= round, by more than the runs' noise;
   - specific drive power: elliptical >= round, by more than the noise;
   - rolling share of the dissipation (power_by_mechanism_W.rolling / total): elliptical < round, by more than
-    the noise.
+    the noise;
+  - the pellets' mean angular speed (feed_section.granule_angular_speed_mean_rad_s, the direct measure of
+    rolling): elliptical < round, by more than the noise.
 
 A difference smaller than twice its standard error is "not resolved" and counts as FAIL. The noise comes from
 the run itself: each run is stopped at the quarters of its measurement window and continued from its
@@ -103,7 +105,9 @@ def quantities(s):
     part = s["power_by_partner_W"]
     fs = s["feed_section"]
     q = {"P": s["drive_power_W"], "M": s["torque_Nm"], "mdot": s["throughput_kg_per_h"],
-         "zone_F": fs["outlet_zone_force_mean_N"]}
+         "zone_F": fs["outlet_zone_force_mean_N"],
+         # the granules' mean |omega| (a mean over the samples, weighted by window like the rates)
+         "spin": fs.get("granule_angular_speed_mean_rad_s", float("nan"))}
     for k in MECH:
         q["mech_" + k] = mech.get(k, 0.0)
     for k in PARTNERS:
@@ -236,6 +240,7 @@ def main():
     direction("drive power elliptical − round [W]", "P", +1)
     direction("specific drive power elliptical − round [J/g]", "J_g", +1)
     direction("rolling share of the dissipation elliptical − round", "roll_share", -1)
+    direction("mean angular speed of the pellets elliptical − round [rad/s]", "spin", -1)
     ok = all(c[3] == "PASS" for c in checks)
 
     # ---------------------------------------------------------------------------------------------------
@@ -359,6 +364,7 @@ def main():
               row("granule-granule share", "granule_share", ".3f"),
               row("tangential-slip share", "slip_share", ".3f"),
               row("rolling share (rolling-resistance dissipation)", "roll_share", ".4f"),
+              row("mean angular speed of the pellets [rad/s]", "spin", ".4g"),
               plain("zone force applied / set", lambda r: "{:.2f} ({:.3g} of {:.3g} N)".format(
                   r['s']['feed_section']['outlet_zone_force_mean_N'] / r['s']['feed_section']['outlet_zone_force_set_N'],
                   r['s']['feed_section']['outlet_zone_force_mean_N'], r['s']['feed_section']['outlet_zone_force_set_N'])),
