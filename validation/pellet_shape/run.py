@@ -401,10 +401,10 @@ def main():
                  "of the difference: a drive-power PASS here does not show the seed's mechanism."
                  if pinch_note else "."), ""]
     lines += ["## Notes", "",
-              "- The rolling indicator is the rolling-resistance (CDT) dissipation, μ_r-weighted relative rotation "
-              "at the contacts; the summary has no pellet angular speed, and the frames carry no angular "
-              "velocity (a rotation about a round cylinder's own axis cannot be recovered from its sphere "
-              "velocities).",
+              "- Two rolling indicators: the rolling-resistance (CDT) dissipation, μ_r-weighted relative rotation "
+              "at the contacts, and the pellets' mean angular speed |ω| in the bore "
+              "(feed_section.granule_angular_speed_mean_rad_s, a mean over the contact samples; it counts any "
+              "rotation, tumbling as well as rolling). The frames carry no angular velocity.",
               "- The elliptical pellet's sphere union is 0.91 of its true volume against 0.96 for the round one "
               "(docs/multisphere.md): mass and inertia are those of the true solid for both, the contact "
               "geometry that of the union.",
