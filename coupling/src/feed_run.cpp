@@ -346,10 +346,13 @@ io::Json run_feed_section(const config::ResolvedCase& c, io::RunOutput& out, Pro
       };
       const dem::RigidBodies& bodies = sys.bodies();
       std::vector<char> body_gone(static_cast<size_t>(bodies.size()), 0);
-      for (size_t i = 0; i < p.size(); ++i)
-        if (p.body[i] >= 0 && (plate ? gone(p.x[i]) : false)) body_gone[static_cast<size_t>(p.body[i])] = 1;
-      for (int b = 0; b < bodies.size(); ++b)
-        if (!plate && gone(bodies.position(b))) body_gone[static_cast<size_t>(b)] = 1;
+      if (plate) {  // by any of its spheres
+        for (size_t i = 0; i < p.size(); ++i)
+          if (p.body[i] >= 0 && gone(p.x[i])) body_gone[static_cast<size_t>(p.body[i])] = 1;
+      } else {  // by its centre of mass
+        for (int b = 0; b < bodies.size(); ++b)
+          if (gone(bodies.position(b))) body_gone[static_cast<size_t>(b)] = 1;
+      }
       bool leaving = std::find(body_gone.begin(), body_gone.end(), 1) != body_gone.end();
       for (size_t i = 0; i < p.size() && !leaving; ++i) leaving = p.body[i] < 0 && gone(p.x[i]);
       if (leaving && (st.measuring || heat)) harvest(false);
