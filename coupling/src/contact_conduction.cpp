@@ -16,7 +16,7 @@
 namespace gt::coupling {
 
 namespace {
-constexpr int kPad = 8;  // doubles per thread accumulator (one cache line)
+constexpr int kBlock = 256;  // spheres per block of pass 2 (fixed: the wall-heat sum's bits)
 constexpr double kQuarterPi = 0.25 * std::numbers::pi;
 
 // 4 k1 k2/(k1 + k2), 0 if either conductivity vanishes (LIGGGHTS: hc = 0 for k < SMALL)
@@ -84,7 +84,6 @@ ContactConduction::ContactConduction(const dem::System& sys, ContactConductionOp
     dt_C_[i] = sys.dt() / C_[i];
   }
   rebuilds_seen_ = sys.rebuild_count();
-  acc_.assign(static_cast<size_t>(kPad * std::max(1, omp_get_max_threads())), 0.0);
 }
 
 void ContactConduction::sync(const dem::System& sys) {
@@ -126,8 +125,9 @@ void ContactConduction::step_t(const dem::System& sys) {
   const int n = static_cast<int>(p.size());
   const size_t ns = v.pairs;
   if (q_.size() < ns) q_.resize(ns);  // grows at a rebuild now and then, never per step
-  const int nt = std::max(1, omp_get_max_threads());
-  if (acc_.size() < static_cast<size_t>(kPad * nt)) acc_.assign(static_cast<size_t>(kPad * nt), 0.0);
+  // pass 2 in blocks of fixed size, each with its own wall-heat sum: the same bits at any thread count
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  if (acc_.size() < static_cast<size_t>(nblocks)) acc_.assign(static_cast<size_t>(nblocks), 0.0);
   const int nm = nm_;
   const double* __restrict K = kfac_.data();
   const double* __restrict DS = dscale_.data();
@@ -152,12 +152,10 @@ void ContactConduction::step_t(const dem::System& sys) {
   double* __restrict Q = q_.data();
   double* __restrict ACC = acc_.data();
   const double dt = sys.dt();
-  int used = 1;
 
 #pragma omp parallel if (n > o_.parallel_min)
   {
     const int t = omp_get_thread_num(), nth = omp_get_num_threads();
-    if (t == 0) used = nth;
     // pass 1: pair slots, flux into pair_a from the temperatures before this step. LIGGGHTS' lens area
     // -pi/4 (r - S)(r + S)(r + D)(r - D)/r^2 (S = R_a + R_b, D = R_a - R_b) written in r^2:
     // pi/4 (S^2 - r^2)(r^2 - D^2)/r^2, clamped to 0 for pairs apart (r >= S, exactly where the DEM's
@@ -181,33 +179,36 @@ void ContactConduction::step_t(const dem::System& sys) {
     }
 #pragma omp barrier
     // pass 2: per sphere, its pair fluxes in CSR order plus the wall fluxes, then the Euler update
-    double heat_in = 0.0;
-    const int p0 = static_cast<int>(1LL * n * t / nth), p1 = static_cast<int>(1LL * n * (t + 1) / nth);
-    for (int i = p0; i < p1; ++i) {
-      double sum = 0.0;
-      for (int e = CS[i]; e < CS[i + 1]; ++e) {
-        const int code = CE[e];  // 2 slot + side; side 1 (pair_b) takes -Q: flip the sign bit, no branch
-        const uint64_t flip = static_cast<uint64_t>(code & 1) << 63;
-        sum += std::bit_cast<double>(std::bit_cast<uint64_t>(Q[code >> 1]) ^ flip);
+#pragma omp for schedule(static)
+    for (int blk = 0; blk < nblocks; ++blk) {
+      double heat_in = 0.0;
+      const int p0 = blk * kBlock, p1 = std::min(n, p0 + kBlock);
+      for (int i = p0; i < p1; ++i) {
+        double sum = 0.0;
+        for (int e = CS[i]; e < CS[i + 1]; ++e) {
+          const int code = CE[e];  // 2 slot + side; side 1 (pair_b) takes -Q: flip the sign bit, no branch
+          const uint64_t flip = static_cast<uint64_t>(code & 1) << 63;
+          sum += std::bit_cast<double>(std::bit_cast<uint64_t>(Q[code >> 1]) ^ flip);
+        }
+        const double Ti = T[i];
+        for (int e = WS[i]; e < WS[i + 1]; ++e) {
+          const int w = WI[e];
+          if (!WT[e] || w >= nwalls || !(TW[w] > 0.0)) continue;
+          const int mp = MAT[i] * nm + WM[w];
+          double delta = WD[e];
+          if constexpr (kAreaCorrection) delta *= DS[mp];
+          const double qw = K[mp] * std::sqrt(thermal::lens_area_wall(R[i], delta)) * (TW[w] - Ti);
+          sum += qw;
+          heat_in += qw;
+        }
+        T[i] = Ti + sum * DTC[i];
       }
-      const double Ti = T[i];
-      for (int e = WS[i]; e < WS[i + 1]; ++e) {
-        const int w = WI[e];
-        if (!WT[e] || w >= nwalls || !(TW[w] > 0.0)) continue;
-        const int mp = MAT[i] * nm + WM[w];
-        double delta = WD[e];
-        if constexpr (kAreaCorrection) delta *= DS[mp];
-        const double qw = K[mp] * std::sqrt(thermal::lens_area_wall(R[i], delta)) * (TW[w] - Ti);
-        sum += qw;
-        heat_in += qw;
-      }
-      T[i] = Ti + sum * DTC[i];
+      ACC[blk] = heat_in * dt;
     }
-    ACC[kPad * t] = heat_in * dt;
   }
-  // thread order: deterministic for a given thread count
+  // the blocks in order: the same bits at any thread count
   double h = 0.0;
-  for (int t = 0; t < used; ++t) h += ACC[kPad * t];
+  for (int blk = 0; blk < nblocks; ++blk) h += ACC[blk];
   wall_heat_ += h;
 }
 

@@ -146,9 +146,17 @@ std::vector<int> System::add_analytic_walls(std::shared_ptr<const AnalyticWalls>
   if (analytic_) throw std::logic_error("add_analytic_walls: the System already has analytic walls");
   if (ledger_started_) throw std::logic_error("add_analytic_walls: add them before the first step");
   if (!walls || walls->surface_count() > AnalyticWalls::kMaxSurfaces ||
-      static_cast<int>(materials.size()) != walls->partner_count())
+      static_cast<int>(materials.size()) != walls->partner_count() || walls->group_count() < 1 ||
+      walls->group_count() > AnalyticWalls::kMaxGroups)
     throw std::invalid_argument(
-        "add_analytic_walls: need a provider, at most 32 surfaces, one material each");
+        "add_analytic_walls: need a provider, at most 32 surfaces in 1 to 4 groups, one material each");
+  for (int s = 0; s < walls->surface_count(); ++s) {
+    const int g = walls->group_of_surface(s);
+    if (g < 0 || g >= walls->group_count())
+      throw std::invalid_argument("add_analytic_walls: surface " + std::to_string(s) + " in group " +
+                                  std::to_string(g) + " of " + std::to_string(walls->group_count()));
+    group_of_[s] = static_cast<uint8_t>(g);
+  }
   for (int m : materials)
     if (m < 0 || m >= mats_.size()) throw std::invalid_argument("add_analytic_walls: unknown material");
   analytic_ = std::move(walls);
@@ -359,17 +367,23 @@ void System::step() {
     for (int k = 0; k < 3; ++k) plen[k] = box.periodic[k] ? box.hi[k] - box.lo[k] : 0.0;
     bodies_.kick_drift(p_, dt, plen);
   }
-#pragma omp parallel for schedule(static) reduction(max : maxd2) reduction(min : bad) if (n > kParallelMin)
-  for (int p = 0; p < n; ++p) {
-    if (BD[p] < 0) {
-      V[p] += (half * p_.inv_mass[p]) * p_.force[p];
-      W[p] += (half * p_.inv_inertia[p]) * p_.torque[p];
-      X[p] += dt * V[p];
+  // each thread drifts the particles it kicked in the last force pass (block_balance.hpp)
+  const int T = n > kParallelMin ? omp_get_max_threads() : 1;
+  particle_balance_.prepare(T, (n + kParticleBlock - 1) / kParticleBlock);
+#pragma omp parallel num_threads(T) reduction(max : maxd2) reduction(min : bad)
+  for (int v = omp_get_thread_num(); v < T; v += omp_get_num_threads()) {
+    const int p1 = std::min(n, particle_balance_.end(v) * kParticleBlock);
+    for (int p = particle_balance_.begin(v) * kParticleBlock; p < p1; ++p) {
+      if (BD[p] < 0) {
+        V[p] += (half * p_.inv_mass[p]) * p_.force[p];
+        W[p] += (half * p_.inv_inertia[p]) * p_.torque[p];
+        X[p] += dt * V[p];
+      }
+      const Vec3 d = X[p] - x0_[p];
+      maxd2 = std::max(maxd2, dot(d, d));
+      for (int k = 0; k < 3; ++k)
+        if (!box.periodic[k] && !(X[p][k] >= box.lo[k] && X[p][k] <= box.hi[k])) bad = std::min(bad, p);
     }
-    const Vec3 d = X[p] - x0_[p];
-    maxd2 = std::max(maxd2, dot(d, d));
-    for (int k = 0; k < 3; ++k)
-      if (!box.periodic[k] && !(X[p][k] >= box.lo[k] && X[p][k] <= box.hi[k])) bad = std::min(bad, p);
   }
   if (bad != std::numeric_limits<int>::max())
     fail("granule left the domain", bad, "",

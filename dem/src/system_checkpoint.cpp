@@ -55,7 +55,9 @@ constexpr int kShiftCodes = 27;
                 "a member of " #T                                                           \
                 " was added or removed: add it to the checkpoint (system_checkpoint.cpp), " \
                 "bump kVersion, then update this size")
-GT_CKPT_SIZE(System, 2776);  // 2768 + System::profile_, a benchmark's clock (not state, not written)
+// 2768 + profile_ (a benchmark's clock), contact/particle_balance_ (the threads' shares) and block_sums_
+// (scratch of a force pass): none of them is state, none is written
+GT_CKPT_SIZE(System, 3008);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 216);
@@ -457,6 +459,7 @@ void System::restore_checkpoint(std::istream& in) {
     if (hook_states[h].size() != hooks_[h]->state().size())
       r.fail("corrupted data: the state of force hook " + hooks_[h]->name() + " has the wrong size");
   *this = std::move(t);
+  reset_wall_budgets();  // the next wall pass queries every sphere in full
   for (size_t h = 0; h < hooks_.size(); ++h) hooks_[h]->set_state(hook_states[h]);
 }
 

@@ -31,6 +31,11 @@ ForcePass System::force_pass_constants() const {
   const int nw = num_walls();
   fp.L = {.ncls = 1 + nw, .nwalls = nw, .nhooks = static_cast<int>(hooks_.size())};
   fp.phase = analytic_phase();
+  if (analytic_) {
+    fp.groups = analytic_->group_count();
+    if (std::isfinite(analytic_phase_last_))
+      fp.surface_move = analytic_->displacement(fp.phase, analytic_phase_last_);
+  }
   return fp;
 }
 
@@ -119,7 +124,8 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
     const Vec3 en = (1.0 / r) * d;
     const double delta = rs - r;
     if (delta > fp.watch * std::min(R[a], R[b]))
-      ts.watch_overlap(fp, delta, std::min(R[a], R[b]), FailureKind::overlap_pair, a, b);
+      ts.watch_overlap(fp, delta, std::min(R[a], R[b]), FailureKind::overlap_pair, static_cast<long long>(s),
+                       a, b);
     st.shear = pshear[s];
     if constexpr (RM == RollingModel::epsd) st.roll = proll[s];
     st.dmax = hysteretic ? pdmax[s] : 0.0;
@@ -168,6 +174,34 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   A[L.touching()] += acc_touch;
 }
 
+// The surface groups of sphere p to query in this pass: those whose gap bound, less this step's motion of
+// the sphere (|v| dt at the mid-step velocity) and of the surfaces, is no longer > 0. G = fp.groups.
+uint32_t System::query_groups(const ForcePass& fp, int p, double* budget) const {
+  const Vec3 v = p_.v[p];
+  const double move = fp.dt * std::sqrt(dot(v, v)) + fp.surface_move;
+  uint32_t asked = 0;
+  for (int g = 0; g < fp.groups; ++g) {
+    budget[g] -= move;
+    if (!(budget[g] > 0.0)) asked |= 1u << g;
+  }
+  return asked;
+}
+
+// New gap bounds of the groups just queried: the smallest gap of their results, or the skin where a group
+// reported nothing (the query reports every surface within the skin); less a margin for round-off.
+void System::set_wall_budgets(const ForcePass& fp, const SurfaceHits& hits, uint32_t asked,
+                              double* budget) const {
+  constexpr double kMargin = 1e-9;  // relative to the skin: far above the query's round-off
+  double low[AnalyticWalls::kMaxGroups];
+  for (int g = 0; g < fp.groups; ++g) low[g] = cfg_.skin;
+  for (int k = 0; k < hits.size; ++k) {
+    const int g = group_of_[hits.items[k].surface];
+    low[g] = std::min(low[g], hits.items[k].gap);
+  }
+  for (int g = 0; g < fp.groups; ++g)
+    if (asked >> g & 1u) budget[g] = low[g] - kMargin * cfg_.skin;
+}
+
 // ---- pass 1b: granule-wall slots [s0, s1)
 template <class Law>
 void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts) {
@@ -187,7 +221,9 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   const int* __restrict wstart = wstart_.data();
   ContactState st;
   SurfaceHits hits;
-  int queried = -1;  // particle whose analytic-wall query is in hits (slots are sorted by particle)
+  int queried = -1;    // particle whose analytic-wall query is in hits (slots are sorted by particle)
+  uint32_t asked = 0;  // the surface groups that query asked for
+  double* __restrict budget = wall_budget_.data();
   for (size_t s = s0; s < s1; ++s) {
     const int p = wp_[s], w = ww_[s];
     const Wall& WL = walls_[w];
@@ -197,10 +233,18 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
     Vec3 en;
     if (WSF[s] != kNoSurface) {
       // analytic slot: one exact query per particle at the current phase (within the skin, so a separating
-      // contact still finds its surface and normal)
+      // contact still finds its surface and normal), for the surface groups that may be within reach:
+      // a group whose gap bound is still > 0 after this step's motion is not touching and was not (its slots
+      // would only `continue` below), so it is left out of the query
       if (p != queried) {
-        analytic_->query(X[p], R[p], fp.phase, cfg_.skin, hits);
         queried = p;
+        asked = query_groups(fp, p, budget + static_cast<size_t>(p) * AnalyticWalls::kMaxGroups);
+        if (asked) {
+          analytic_->query_groups(X[p], R[p], fp.phase, cfg_.skin, asked, hits);
+          set_wall_budgets(fp, hits, asked, budget + static_cast<size_t>(p) * AnalyticWalls::kMaxGroups);
+        } else {
+          hits.size = 0;
+        }
         // the first analytic slot of p checks that every touching result has a slot
         if (s == static_cast<size_t>(wstart[p]) || WSF[s - 1] == kNoSurface) {
           std::array<uint8_t, AnalyticWalls::kMaxSurfaces> seen{};
@@ -214,6 +258,7 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
           }
         }
       }
+      if (!(asked >> group_of_[WSF[s]] & 1u)) continue;  // far: no contact, none before (wtouch_ 0)
       const int k = find_surface(hits, WSF[s], WOC[s]);
       if (k >= 0) {
         dist = hits.items[k].distance;
@@ -257,7 +302,8 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       continue;
     }
     // 3. touching: the contact law against the wall surface moving at vw
-    if (delta > fp.watch * R[p]) ts.watch_overlap(fp, delta, R[p], FailureKind::overlap_wall, p, w);
+    if (delta > fp.watch * R[p])
+      ts.watch_overlap(fp, delta, R[p], FailureKind::overlap_wall, static_cast<long long>(s), p, w);
     ContactIn in;
     in.en = en, in.delta = delta;
     in.cri = R[p] - 0.5 * delta, in.crj = 0.0;
@@ -357,65 +403,151 @@ void System::kick(const ForcePass& fp, int p0, int p1, ThreadSums& ts) {
     A[L.kinetic()] += 0.5 * M[p] * dot(v, v);
     A[L.rotational()] += 0.5 * IN[p] * dot(w, w);
     A[L.potential()] -= M[p] * dot(fp.g, X[p]);
-    if (!std::isfinite(v.x + v.y + v.z + w.x + w.y + w.z) && ts.failure.kind == FailureKind::none)
-      ts.failure = {FailureKind::not_finite, p, -1, 0.0};
+    if (!std::isfinite(v.x + v.y + v.z + w.x + w.y + w.z)) ts.fail(FailureKind::not_finite, p, p, -1, 0.0);
   }
 }
+
+// The work blocks of a force pass (system_internal.hpp): pair blocks, then wall blocks, then particle
+// blocks, each with its own block of ledger sums in `acc`.
+struct ForceBlocks {
+  int pair = 0, wall = 0, particle = 0;
+  int total() const { return pair + wall + particle; }
+};
 
 template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
 void System::compute_forces_t() {
   using Law = ContactLaw<NL, TS, RM>;
   const ForcePass fp = force_pass_constants();
   const int nt = omp_get_max_threads();
-  std::vector<double> acc(static_cast<size_t>(nt * fp.L.stride()), 0.0);
-  std::vector<ThreadSums> threads(static_cast<size_t>(nt));
   const int n = static_cast<int>(p_.size());
   const size_t ns = pa_.size(), nws = wp_.size();
+  const ForceBlocks B{.pair = static_cast<int>((ns + kPairBlock - 1) / kPairBlock),
+                      .wall = static_cast<int>((nws + kWallBlock - 1) / kWallBlock),
+                      .particle = (n + kParticleBlock - 1) / kParticleBlock};
+  // wall blocks start at a particle's first slot, so that no particle's analytic query is made twice
+  std::vector<size_t> wall_start(static_cast<size_t>(B.wall) + 1, nws);
+  for (int b = 0; b < B.wall; ++b) {
+    const auto first = std::lower_bound(wstart_.begin(), wstart_.end(), static_cast<int>(b * kWallBlock));
+    wall_start[b] = first == wstart_.end() ? nws : static_cast<size_t>(*first);
+  }
+  const size_t stride = static_cast<size_t>(fp.L.stride());
+  // each block zeroes its own sums (on its thread); the buffer grows at a rebuild now and then
+  if (block_sums_.size() < static_cast<size_t>(B.total()) * stride)
+    block_sums_.resize(static_cast<size_t>(B.total()) * stride);
+  double* const acc = block_sums_.data();
+  auto sums_of = [&](int block) {
+    double* a = acc + static_cast<size_t>(block) * stride;
+    std::fill(a, a + stride, 0.0);
+    return a;
+  };
+  std::vector<ThreadSums> threads(static_cast<size_t>(nt));
+  // the analytic walls' gap bounds (zero: query in full after a rebuild or restore)
+  if (analytic_ && wall_budget_.size() != static_cast<size_t>(n) * AnalyticWalls::kMaxGroups)
+    wall_budget_.assign(static_cast<size_t>(n) * AnalyticWalls::kMaxGroups, 0.0);
+  analytic_phase_last_ = fp.phase;
   // force hooks: what they need of all granules (serial sums: the same bits for any thread count)
   const ForceHookView hv = force_hook_view(fp);
   for (const auto& h : hooks_) h->prepare(hv);
   // the profile's laps (step_profile.hpp; thread 0's inside the region), not in the setup pass
   StepProfile* const prof = fp.setup ? nullptr : profile_;
   lap(prof, &StepProfile::setup);
-#pragma omp parallel if (n > kParallelMin)
+  // Each thread takes a contiguous range of particle blocks, balanced by the last passes' times
+  // (block_balance.hpp): for the contacts, the pair and wall blocks of the particles in its range of
+  // contact_balance_; then, for the gather and kick, its range of particle_balance_ (the same one the drift
+  // of the next step takes). The blocks' sums do not depend on which thread did them.
+  const int T = n > kParallelMin ? nt : 1;
+  contact_balance_.prepare(T, B.particle);
+  particle_balance_.prepare(T, B.particle);
+  std::vector<int> pair_cut(static_cast<size_t>(T) + 1, B.pair), wall_cut(static_cast<size_t>(T) + 1, B.wall);
+  for (int v = 0; v < T; ++v) {
+    const int p = std::min(n, contact_balance_.begin(v) * kParticleBlock);
+    // pair slots are in the order of their lower particle index; wall slots in particle order
+    size_t lo = 0, hi = ns;
+    while (lo < hi) {
+      const size_t mid = (lo + hi) / 2;
+      if (std::min(pa_[mid], pb_[mid]) < p)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    pair_cut[v] = v == 0 ? 0 : static_cast<int>((lo + kPairBlock / 2) / kPairBlock);
+    const size_t ws = p < n && static_cast<size_t>(p) < wstart_.size() ? wstart_[p] : nws;
+    wall_cut[v] = v == 0 ? 0
+                         : static_cast<int>(std::lower_bound(wall_start.begin(), wall_start.end() - 1, ws) -
+                                            wall_start.begin());
+  }
+  for (int v = 1; v <= T; ++v) {
+    pair_cut[v] = std::max(pair_cut[v], pair_cut[v - 1]);
+    wall_cut[v] = std::max(wall_cut[v], wall_cut[v - 1]);
+  }
+#pragma omp parallel num_threads(T)
   {
-    const int t = omp_get_thread_num(), T = omp_get_num_threads();
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
     StepProfile* const tprof = t == 0 ? prof : nullptr;
     ThreadSums& ts = threads[static_cast<size_t>(t)];
-    ts.A = acc.data() + static_cast<size_t>(t) * fp.L.stride();
-    // 1. contacts: pair slots, then wall slots
-    pair_pass<Law>(fp, ns * t / T, ns * (t + 1) / T, ts);
+    std::vector<double> busy(static_cast<size_t>(T), 0.0);  // contacts' time of each range
+    // 1. contacts: pair slots, then wall slots (range v of T; a team smaller than asked does them all)
+    for (int v = t; v < T; v += team) {
+      const double t0 = omp_get_wtime();
+      for (int b = pair_cut[v]; b < pair_cut[v + 1]; ++b) {
+        ts.A = sums_of(b);
+        pair_pass<Law>(fp, b * kPairBlock, std::min(ns, (b + 1) * kPairBlock), ts);
+      }
+      busy[v] += omp_get_wtime() - t0;
+    }
     lap(tprof, &StepProfile::pair);
-    wall_pass<Law>(fp, nws * t / T, nws * (t + 1) / T, ts);
+    for (int v = t; v < T; v += team) {
+      const double t0 = omp_get_wtime();
+      for (int b = wall_cut[v]; b < wall_cut[v + 1]; ++b) {
+        ts.A = sums_of(B.pair + b);
+        wall_pass<Law>(fp, wall_start[b], wall_start[b + 1], ts);
+      }
+      busy[v] += omp_get_wtime() - t0;
+      contact_balance_.record(v, busy[v]);
+    }
     lap(tprof, &StepProfile::wall);
 #pragma omp barrier
     lap(tprof, &StepProfile::barrier);
-    // 2. particles: gather, force hooks, second half kick (one static range per thread)
-    const int p0 = static_cast<int>(1LL * n * t / T), p1 = static_cast<int>(1LL * n * (t + 1) / T);
-    gather(p0, p1);
-    lap(tprof, &StepProfile::gather);
-    for (size_t h = 0; h < hooks_.size(); ++h)
-      hooks_[h]->apply(hv, p0, p1, ts.A + fp.L.hook(static_cast<int>(h)));
-    lap(tprof, &StepProfile::hooks);
-    kick(fp, p0, p1, ts);
-    lap(tprof, &StepProfile::kick);
+    // 2. the particles: gather, force hooks, second half kick; the last range also sums the walls' forces
+    // and moments (in slot order; the balance counts it)
+    for (int v = t; v < T; v += team) {
+      const double t0 = omp_get_wtime();
+      for (int b = particle_balance_.begin(v); b < particle_balance_.end(v); ++b) {
+        ts.A = sums_of(B.pair + B.wall + b);
+        const int p0 = b * kParticleBlock, p1 = std::min(n, (b + 1) * kParticleBlock);
+        gather(p0, p1);
+        lap(tprof, &StepProfile::gather);
+        for (size_t h = 0; h < hooks_.size(); ++h)
+          hooks_[h]->apply(hv, p0, p1, ts.A + fp.L.hook(static_cast<int>(h)));
+        lap(tprof, &StepProfile::hooks);
+        kick(fp, p0, p1, ts);
+        lap(tprof, &StepProfile::kick);
+      }
+      if (v == T - 1) wall_forces();
+      particle_balance_.record(v, omp_get_wtime() - t0);
+    }
   }
   lap(prof, &StepProfile::join);
-  finish_force_pass(fp, acc, threads, hv);
+  contact_balance_.rebalance();
+  particle_balance_.rebalance();
+  finish_force_pass(fp, B.total(), threads, hv);
   lap(prof, &StepProfile::finish);
 }
 
-// Failures, large overlaps and missed contacts; the ledger's sums reduced in thread order; walls' forces.
-void System::finish_force_pass(const ForcePass& fp, const std::vector<double>& acc,
-                               const std::vector<ThreadSums>& threads, const ForceHookView& hv) {
+// Failures, large overlaps and missed contacts; the ledger's sums reduced over the blocks in order.
+void System::finish_force_pass(const ForcePass& fp, int blocks, const std::vector<ThreadSums>& threads,
+                               const ForceHookView& hv) {
   if (!fp.setup)
     for (const ThreadSums& t : threads) {
       large_overlap_max_ = std::max(large_overlap_max_, t.large.max_fraction);
       large_overlap_steps_ += t.large.contact_steps;
     }
-  // failures: first thread in order (deterministic for a given thread count)
-  for (const ThreadSums& t : threads) {
-    const Failure& f = t.failure;
+  // failures: the lowest index of the first kind in pass order, over all threads (as a serial pass)
+  for (int k = 0; k < kFailureKinds; ++k) {
+    Failure f;
+    for (const ThreadSums& t : threads)
+      if (t.failure[k].index < f.index) f = t.failure[k];
+    if (f.kind == FailureKind::none) continue;
     const std::string dt = std::to_string(cfg_.dt);
     switch (f.kind) {
       case FailureKind::none:
@@ -441,12 +573,13 @@ void System::finish_force_pass(const ForcePass& fp, const std::vector<double>& a
   for (const ThreadSums& t : threads)
     if (t.missed > 0) analytic_missed_ += t.missed, need_rebuild_ = true;
 
-  // deterministic reductions: thread order
+  // deterministic reductions: the blocks in order (the same bits at any thread count)
   const AccLayout& L = fp.L;
   const int nw = num_walls();
-  std::vector<double> sum(static_cast<size_t>(L.stride()), 0.0);
-  for (size_t t = 0; t < threads.size(); ++t)
-    for (int k = 0; k < L.stride(); ++k) sum[k] += acc[t * static_cast<size_t>(L.stride()) + k];
+  const size_t stride = static_cast<size_t>(L.stride());
+  std::vector<double> sum(stride, 0.0);
+  for (size_t b = 0; b < static_cast<size_t>(blocks); ++b)
+    for (size_t k = 0; k < stride; ++k) sum[k] += block_sums_[b * stride + k];
   for (int c = 0; c < L.ncls; ++c)
     for (int m = 0; m < kNumMechanisms; ++m) ledger_.dissipated[c][m] += sum[L.diss(c, m)];
   for (int w = 0; w < nw; ++w) ledger_.wall_work[w] += sum[L.drive(w)];
@@ -457,7 +590,11 @@ void System::finish_force_pass(const ForcePass& fp, const std::vector<double>& a
   for (size_t h = 0; h < hooks_.size(); ++h)
     hooks_[h]->finish(hv, sum.data() + L.hook(static_cast<int>(h)), ledger_.hook_work);
   touching_pairs_ = static_cast<long long>(sum[L.touching()]);
-  for (int w = 0; w < nw; ++w) wall_force_[w] = {}, wall_moment_[w] = {};
+}
+
+// Each wall's force and moment from its contacts, summed in slot order.
+void System::wall_forces() {
+  for (int w = 0; w < num_walls(); ++w) wall_force_[w] = {}, wall_moment_[w] = {};
   for (size_t s = 0; s < wp_.size(); ++s) {
     wall_force_[ww_[s]] -= wF_[s];
     wall_moment_[ww_[s]] += wtq_[s];

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -18,7 +19,12 @@ namespace gt::dem::detail {
 
 constexpr uint8_t kNoShift = 13;     // periodic image code of (0,0,0)
 constexpr uint8_t kNoSurface = 255;  // wall slot of a plane/cylinder wall (no analytic surface)
-constexpr int kParallelMin = 2000;   // below this many particles, loops run serially (fork/join costs more)
+constexpr int kParallelMin = 128;    // below this many particles, loops run serially (fork/join costs more)
+// Work blocks of a force pass: fixed slot and particle counts, so that the ledger's sums (per block, then
+// over the blocks in order) have the same bits at any thread count and any schedule of the blocks.
+constexpr size_t kPairBlock = 256;  // pair slots
+constexpr size_t kWallBlock = 64;   // wall slots (an analytic wall query costs several pair contacts)
+constexpr int kParticleBlock = 64;  // particles: drift, gather, force hooks, second half kick
 
 // Index of the occ-th result with surface `surf` in hits, or -1.
 inline int find_surface(const SurfaceHits& hits, uint8_t surf, uint8_t occ) {
@@ -70,12 +76,16 @@ struct AccLayout {
   int stride() const { return (elastic() + 5 + nhooks * ForceHook::kSums + 7) / 8 * 8 + 8; }
 };
 
-// First failure a thread saw (checked after the parallel region; never thrown inside it).
+// A failure a thread saw (checked after the parallel region; never thrown inside it). `index` is the slot
+// (pair or wall) or the particle (not finite): the lowest index of the first kind in pass order is
+// reported, as a serial pass would.
 enum class FailureKind { none, overlap_pair, overlap_wall, not_finite };
+constexpr int kFailureKinds = 3;
 struct Failure {
   FailureKind kind = FailureKind::none;
   int particle = -1, other = -1;
   double value = 0.0;
+  long long index = std::numeric_limits<long long>::max();
 };
 
 // Large overlaps that did not stop the run (System::large_overlaps): per thread, reduced after the pass.
@@ -96,21 +106,29 @@ struct ForcePass {
   Vec3 g;
   AccLayout L;
   double phase = 0.0;  // of the analytic walls
+  // the largest displacement of an analytic surface point since the last pass (inf: none before) [m]
+  double surface_move = std::numeric_limits<double>::infinity();
+  int groups = 1;  // the analytic walls' surface groups
 };
 
-// What one thread of a force pass accumulates: its block of the ledger sums, its first failure, its large
-// overlaps and the analytic-wall contacts it found without a slot.
+// What one thread of a force pass keeps: the ledger sums of the block it is working on (A, set per block),
+// its first failure of each kind, its large overlaps and the analytic-wall contacts it found without a slot.
 struct ThreadSums {
   double* A = nullptr;
-  Failure failure;
+  std::array<Failure, kFailureKinds> failure;
   LargeOverlaps large;
   long long missed = 0;
 
+  void fail(FailureKind kind, long long index, int a, int b, double value) {
+    Failure& f = failure[static_cast<int>(kind) - 1];
+    if (index < f.index) f = {kind, a, b, value, index};
+  }
   // an overlap above the watch level (rare: the branch costs nothing in the common case)
-  void watch_overlap(const ForcePass& fp, double delta, double rmin, FailureKind kind, int a, int b) {
+  void watch_overlap(const ForcePass& fp, double delta, double rmin, FailureKind kind, long long slot, int a,
+                     int b) {
     if (delta > fp.warn * rmin)
       large.max_fraction = std::max(large.max_fraction, delta / rmin), ++large.contact_steps;
-    if (delta > fp.ovl * rmin && failure.kind == FailureKind::none) failure = {kind, a, b, delta};
+    if (delta > fp.ovl * rmin) fail(kind, slot, a, b, delta);
   }
 };
 

@@ -22,6 +22,7 @@ using namespace detail;
 // ---------------------------------------------------------------------------------------------------------
 void System::rebuild() {
   ++rebuilds_;
+  reset_wall_budgets();  // the slots and the particles' order change: query every sphere in full
   const Box& box = cfg_.box;
   // 1. Keys (ids) of the old live slots, taken before any index changes.
   // (old slots keep their old particle indices in pa_/pb_/wp_ until the swap below; old_id maps them to ids)

@@ -309,11 +309,6 @@ FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& from, const con
   if (restored.seg_diss.size() != fresh_state.seg_diss.size() || restored.bin_torque.size() != nbins ||
       restored.bin_steps.size() != nbins || restored.entered.size() != static_cast<size_t>(restored.next_id))
     throw bad_checkpoint(from, "its scenario state does not fit this case");
-  if (h.threads != omp_get_max_threads())
-    fmt::print(stderr,
-               "warning: the checkpoint was written with {} threads, this run has {}: the continuation is "
-               "not bit-identical to an uninterrupted run (docs/restart.md)\n",
-               h.threads, omp_get_max_threads());
   rebin_for_window(restored, nbins, t_measure, t_end);
   return k;
 }

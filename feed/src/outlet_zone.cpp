@@ -48,7 +48,7 @@ void OutletZoneForce::prepare(const dem::ForceHookView& v) {
   }
 }
 
-// The free spheres of one thread: sums[0] the applied force, sums[1] the work.
+// The free spheres of one block: sums[0] the applied force, sums[1] the work.
 void OutletZoneForce::apply(const dem::ForceHookView& v, int p0, int p1, double* sums) const {
   if (!zone_.enabled()) return;
   for (int p = p0; p < p1; ++p) {

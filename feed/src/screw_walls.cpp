@@ -144,8 +144,20 @@ void ScrewBarrelWalls::candidates(const dem::Vec3& x, double r, double phase, do
 
 void ScrewBarrelWalls::query(const dem::Vec3& x, double radius, double phase, double skin,
                              dem::SurfaceHits& out) const {
+  query_groups(x, radius, phase, skin, 7u, out);
+}
+
+int ScrewBarrelWalls::group_of_surface(int s) const {
+  const SurfaceId id = static_cast<SurfaceId>(s);
+  if (id == SurfaceId::screw_root) return 1;
+  return partner_of_surface(s) == 2 ? 2 : 0;
+}
+
+void ScrewBarrelWalls::query_groups(const dem::Vec3& x, double radius, double phase, double skin,
+                                    uint32_t groups, dem::SurfaceHits& out) const {
   WallContacts wc;
-  g_.query(to_eigen(x), radius, phase, wc, skin);
+  g_.query(to_eigen(x), radius, phase, wc, skin,
+           {.barrel = (groups & 1u) != 0, .root = (groups & 2u) != 0, .flight = (groups & 4u) != 0});
   out.size = wc.size;
   for (int k = 0; k < wc.size; ++k) {
     const WallContact& c = wc.items[k];

@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -255,20 +256,26 @@ std::vector<double> run_bed(int threads, long long steps, bool conduct) {
   }
   std::vector<double> by_id(p.size());
   for (size_t i = 0; i < p.size(); ++i) by_id[p.id[i] - 1000] = heat.temperatures()[i];
+  by_id.push_back(heat.wall_heat_J());  // the last entry: the heat from the walls (summed per block)
   omp_set_num_threads(1);
   return by_id;
 }
 
 TEST(ContactConduction, FollowsReorderingById) {
-  const std::vector<double> T = run_bed(1, 3, false);  // k = 0: nothing conducts, walls included
+  std::vector<double> T = run_bed(1, 3, false);  // k = 0: nothing conducts, walls included
+  EXPECT_EQ(T.back(), 0.0);
+  T.pop_back();
   for (size_t k = 0; k < T.size(); ++k) EXPECT_EQ(T[k], 300.0 + static_cast<double>((1000 + k) % 17)) << k;
 }
 
 TEST(ContactConduction, OneAndTwoThreadsBitwiseEqual) {
   const std::vector<double> t1 = run_bed(1, 300, true), t2 = run_bed(2, 300, true);
   ASSERT_EQ(t1.size(), t2.size());
+  EXPECT_EQ(std::memcmp(&t1.back(), &t2.back(), sizeof(double)), 0)
+      << "wall heat " << t1.back() << " vs " << t2.back();
+  EXPECT_GT(t1.back(), 0.0);
   double moved = 0.0;
-  for (size_t k = 0; k < t1.size(); ++k) {
+  for (size_t k = 0; k + 1 < t1.size(); ++k) {
     EXPECT_EQ(t1[k], t2[k]) << k;
     moved = std::max(moved, std::abs(t1[k] - (300.0 + static_cast<double>((1000 + k) % 17))));
   }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <set>
@@ -123,20 +124,40 @@ TEST(NeighborList, SmallPeriodicBoxWithTwoCells) {
   EXPECT_EQ(got, brute_force_pairs(s));
 }
 
+// Every term of the energy ledger, in a fixed order.
+std::vector<double> ledger_terms(const System& s) {
+  const EnergyLedger& L = s.ledger();
+  std::vector<double> v = {L.kinetic, L.rotational, L.potential, L.elastic, L.initial_total, L.hook_work};
+  for (const auto& d : L.dissipated) v.insert(v.end(), d.begin(), d.end());
+  v.insert(v.end(), L.wall_work.begin(), L.wall_work.end());
+  return v;
+}
+
+// The trajectory and every ledger term have the same bits for 1, 2 and 3 threads (the ledger's sums are
+// taken per work block of fixed size, whichever thread does it), and for two runs with the same count.
 TEST(Determinism, RepeatedRunsAndThreadCountsAgreeBitwise) {
   const int saved = omp_get_max_threads();
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System s = b1_system();
     s.run(100);
-    return std::make_pair(snapshot(s), s.ledger().total_dissipated());
+    return std::make_pair(snapshot(s), ledger_terms(s));
   };
-  const auto a = run(1), b = run(1), c = run(2);
+  const auto a = run(1), b = run(1), c = run(2), d = run(3);
   omp_set_num_threads(saved);
   EXPECT_TRUE(bitwise_equal(a.first, b.first)) << "two runs with one thread differ";
-  EXPECT_EQ(a.second, b.second);
   EXPECT_TRUE(bitwise_equal(a.first, c.first)) << "1 and 2 threads differ";
-  EXPECT_NEAR(a.second, c.second, 1e-12 * std::abs(a.second));
+  EXPECT_TRUE(bitwise_equal(a.first, d.first)) << "1 and 3 threads differ";
+  ASSERT_EQ(a.second.size(), c.second.size());
+  ASSERT_GT(a.second.size(), 10u);
+  for (size_t k = 0; k < a.second.size(); ++k) {
+    EXPECT_EQ(std::memcmp(&a.second[k], &b.second[k], sizeof(double)), 0) << "ledger term " << k;
+    EXPECT_EQ(std::memcmp(&a.second[k], &c.second[k], sizeof(double)), 0)
+        << "ledger term " << k << ", 2 threads";
+    EXPECT_EQ(std::memcmp(&a.second[k], &d.second[k], sizeof(double)), 0)
+        << "ledger term " << k << ", 3 threads";
+  }
+  EXPECT_GT(std::abs(a.second[0]), 0.0);
 }
 
 TEST(Ledger, ClosesForSettlingBedAndShrinksWithDt) {

@@ -42,8 +42,10 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-gt::test::Result run(const fs::path& out, const std::string& extra, const std::string& case_file = kCase) {
-  return gt::test::run_granutherm("run " + case_file + " -o " + out.string() + " -j 1 -q " + extra);
+gt::test::Result run(const fs::path& out, const std::string& extra, const std::string& case_file = kCase,
+                     int threads = 1) {
+  return gt::test::run_granutherm("run " + case_file + " -o " + out.string() + " -j " +
+                                  std::to_string(threads) + " -q " + extra);
 }
 
 std::string text_of(const fs::path& p) {
@@ -53,13 +55,15 @@ std::string text_of(const fs::path& p) {
   return ss.str();
 }
 
-// The summary without what may differ between a straight run and a continued one: wall time and speed,
-// and for an extended run the torque's stationarity test (its bins so far are re-binned, docs/restart.md).
+// The summary without what may differ between a straight run and a continued one: wall time, speed and
+// the thread count, and for an extended run the torque's stationarity test (its bins so far are re-binned,
+// docs/restart.md).
 std::string answers(const fs::path& out, bool extended) {
   gt::io::Json s = gt::io::read_json_file(out / "summary.json");
-  s.as_object().erase(std::remove_if(s.as_object().begin(), s.as_object().end(),
-                                     [](const auto& kv) { return kv.first == "wall_time_s"; }),
-                      s.as_object().end());
+  s.as_object().erase(
+      std::remove_if(s.as_object().begin(), s.as_object().end(),
+                     [](const auto& kv) { return kv.first == "wall_time_s" || kv.first == "threads"; }),
+      s.as_object().end());
   if (s.contains("heat")) {  // CVODES' counters: a restart builds a fresh instance (one rebuild fewer)
     auto& h = s["heat"].as_object();
     h.erase(std::remove_if(h.begin(), h.end(), [](const auto& kv) { return kv.first == "integrator"; }),
@@ -165,6 +169,25 @@ TEST(FeedRestart, HeatRunContinuesBitIdentically) {
     EXPECT_EQ(text_of(straight / f), text_of(part / f)) << f;
   const gt::io::Json s = gt::io::read_json_file(part / "summary.json");
   EXPECT_TRUE(s.contains("granule_outlet_T_mean_degC"));
+  fs::remove_all(straight), fs::remove_all(part);
+}
+
+// Another thread count on each leg: the uninterrupted run with one thread, the part with two, the
+// continuation with three. Every sum is taken in an order that does not depend on the thread count (the
+// DEM's and the conduction's per block), so the answers, the temperatures and the outlet log agree bit for
+// bit (the heat case: some 300 granules, above the engine's serial threshold of 128).
+TEST(FeedRestart, AnotherThreadCountContinuesBitIdentically) {
+  const std::string heat = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_heat.yaml";
+  const fs::path straight = scratch("threads_straight"), part = scratch("threads_part");
+  ASSERT_EQ(run(straight, kFull, heat, 1).code, 0);
+  const gt::test::Result h = run(part, kPart, heat, 2);
+  ASSERT_EQ(h.code, 0) << h.output;
+  const gt::test::Result r = run(part, kFull + " --restart " + (part / "checkpoint.bin").string(), heat, 3);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  expect_same_answers(straight, part, true);
+  for (const char* f : {"channel_temperature.csv", "barrel_temperature.csv"})
+    EXPECT_EQ(text_of(straight / f), text_of(part / f)) << f;
   fs::remove_all(straight), fs::remove_all(part);
 }
 

@@ -256,8 +256,8 @@ TEST(ScrewWall, LedgerClosesAndTorqueWorkEqualsDriveWork) {
   EXPECT_EQ(s.analytic_missed_contacts(), 0);
 }
 
-// Trajectories of 1 and 2 threads agree bitwise; 2500 granules (above the engine's serial threshold of
-// 2000), d = 1.5 mm, 300 steps.
+// Trajectories, wall torques and the wall work of 1 and 2 threads agree bitwise; 2500 granules (the
+// parallel path: the engine's serial threshold is 128), d = 1.5 mm, 300 steps.
 TEST(ScrewWall, OneAndTwoThreadsAgreeBitwise) {
   const int saved = omp_get_max_threads();
   auto run = [](int threads) {
@@ -283,5 +283,5 @@ TEST(ScrewWall, OneAndTwoThreadsAgreeBitwise) {
   for (size_t k = 0; k < a.first.size(); ++k)
     diff += std::memcmp(&a.first[k], &b.first[k], sizeof(double)) != 0;
   EXPECT_EQ(diff, 0u) << "1 and 2 threads differ";
-  EXPECT_NEAR(a.second, b.second, 1e-12 * std::abs(a.second));
+  EXPECT_EQ(std::memcmp(&a.second, &b.second, sizeof(double)), 0) << a.second << " vs " << b.second;
 }

@@ -2,8 +2,9 @@
 // The shipped shear bed and pellet bed give bit-identical answers to the stored references
 // (tests/data/regression/): summary values, run.h5 datasets and frames. The quickstart's reference is
 // checked by tests/coupling/test_quickstart.cpp on the run that test makes anyway (no second 3-minute run).
-// The references were made before the layout move of the architecture issue; any later change that alters
-// a bit of them is a change of the answers and must say so.
+// The references were made before the layout move of the architecture issue and remade once, when the
+// ledger's sums became per work block (their headers say what changed); any later change that alters a bit of
+// them is a change of the answers and must say so.
 #include <gtest/gtest.h>
 
 #include <unistd.h>

@@ -30,9 +30,12 @@ void ScrewBarrelGeometry::query_barrel(const Eigen::Vector3d& p, double radius, 
     }
   }
   if (rho + reach < r_bore_ || p.z() + reach < s_.z_start_m) return;
-  const double theta = std::atan2(p.y(), p.x());
+  // the point's angle only where the hopper window or the grooves ask for it (atan2 is not cheap)
+  const bool window_z = w_.enabled && p.z() >= w_.z_begin_m && p.z() <= w_.z_end_m;
+  const bool grooved = g_.kind != GrooveKind::none;
+  const double theta = window_z || grooved ? std::atan2(p.y(), p.x()) : 0.0;
   const double ct = rho > 0.0 ? p.x() / rho : 1.0, st = rho > 0.0 ? p.y() / rho : 0.0;
-  if (in_window(theta, p.z())) {
+  if (window_z && in_window(theta, p.z())) {
     hopper_rim(p, rho, radius, skin, out);
     return;
   }
@@ -50,7 +53,7 @@ void ScrewBarrelGeometry::query_barrel(const Eigen::Vector3d& p, double radius, 
     return;
   }
   bool bore_in_groove = false;
-  if (g_.kind != GrooveKind::none) grooves(p, rho, theta, radius, skin, out, bore_in_groove);
+  if (grooved) grooves(p, rho, theta, radius, skin, out, bore_in_groove);
   const double d_bore = r_bore_ - rho;
   if (!bore_in_groove && d_bore - radius < skin && p.z() >= s_.z_start_m) {
     push(out, Eigen::Vector3d(r_bore_ * ct, r_bore_ * st, p.z()), Eigen::Vector3d(-ct, -st, 0.0), zero,

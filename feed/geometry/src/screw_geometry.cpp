@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -60,14 +61,33 @@ const char* to_string(SurfaceId s) {
   return "?";
 }
 
+namespace {
+// cos and sin of the screw's angle: every granule's query of a step asks for the same phi, so each thread
+// keeps the last one (the same values as computing them anew; a query needs up to 7 rotations)
+struct Turn {
+  double c, s;
+  Eigen::Vector3d to_screw(const Eigen::Vector3d& p) const {
+    return {c * p.x() + s * p.y(), -s * p.x() + c * p.y(), p.z()};
+  }
+  Eigen::Vector3d to_lab(const Eigen::Vector3d& p) const {
+    return {c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z()};
+  }
+};
+
+Turn turn(double phi) {
+  thread_local double last = std::numeric_limits<double>::quiet_NaN();
+  thread_local Turn t{1.0, 0.0};
+  if (!(phi == last)) t = {std::cos(phi), std::sin(phi)}, last = phi;
+  return t;
+}
+}  // namespace
+
 Eigen::Vector3d lab_to_screw(const Eigen::Vector3d& p, double phi) {
-  const double c = std::cos(phi), s = std::sin(phi);
-  return {c * p.x() + s * p.y(), -s * p.x() + c * p.y(), p.z()};
+  return turn(phi).to_screw(p);
 }
 
 Eigen::Vector3d screw_to_lab(const Eigen::Vector3d& p, double phi) {
-  const double c = std::cos(phi), s = std::sin(phi);
-  return {c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z()};
+  return turn(phi).to_lab(p);
 }
 
 ScrewBarrelGeometry::ScrewBarrelGeometry(const ScrewParams& s, const GrooveParams& g, const HopperWindow& w,
@@ -156,15 +176,16 @@ bool ScrewBarrelGeometry::may_touch(const Eigen::Vector3d& p_lab, double radius,
 }
 
 void ScrewBarrelGeometry::query(const Eigen::Vector3d& p_lab, double radius, double phi, WallContacts& out,
-                                double skin) const {
-  query_barrel(p_lab, radius, out, skin);
+                                double skin, QueryParts parts) const {
+  if (parts.barrel) query_barrel(p_lab, radius, out, skin);
   const int first = out.size;
-  query_screw(lab_to_screw(p_lab, phi), radius, out, skin);
+  const Turn t = turn(phi);
+  if (parts.root || parts.flight) query_screw(t.to_screw(p_lab), radius, out, skin, parts);
   for (int i = first; i < out.size; ++i) {
     WallContact& w = out.items[i];
-    w.point = screw_to_lab(w.point, phi);
-    w.normal = screw_to_lab(w.normal, phi);
-    w.wall_velocity = screw_to_lab(w.wall_velocity, phi);
+    w.point = t.to_lab(w.point);
+    w.normal = t.to_lab(w.normal);
+    w.wall_velocity = t.to_lab(w.wall_velocity);
   }
   // A turning end plate: omega x r (query_barrel left it at rest).
   if (s_.end_plate_turns) {
@@ -176,8 +197,8 @@ void ScrewBarrelGeometry::query(const Eigen::Vector3d& p_lab, double radius, dou
   }
 }
 
-void ScrewBarrelGeometry::query_screw(const Eigen::Vector3d& p, double radius, WallContacts& out,
-                                      double skin) const {
+void ScrewBarrelGeometry::query_screw(const Eigen::Vector3d& p, double radius, WallContacts& out, double skin,
+                                      QueryParts parts) const {
   const double reach = radius + skin;
   const double rho_p = std::hypot(p.x(), p.y());
   if (rho_p - reach > r_tip_ || p.z() + reach < s_.z_start_m) return;
@@ -193,7 +214,7 @@ void ScrewBarrelGeometry::query_screw(const Eigen::Vector3d& p, double radius, W
 
   // Root cylinder: foot at the point's own angle and z.
   const double d_root = rho_p - r_root_;
-  if (d_root - radius < skin && p.z() >= s_.z_start_m) {
+  if (parts.root && d_root - radius < skin && p.z() >= s_.z_start_m) {
     const double side = zeta_p >= 0.0 ? 1.0 : -1.0;
     const bool on_floor = std::abs(zeta_p) >= a + rf && std::abs(zeta_p - side * s_.lead_m) >= a + rf;
     if (on_floor || p.z() > s_.z_end_m) {
@@ -202,6 +223,7 @@ void ScrewBarrelGeometry::query_screw(const Eigen::Vector3d& p, double radius, W
            d_root, radius, SurfaceId::screw_root);
     }
   }
+  if (!parts.flight) return;
   // This turn's flight and the neighbouring one across the channel.
   const int first_flight = out.size;
   flight_image(rho_p, zeta_p, 0.0, cos_p, sin_p, z_base, radius, skin, out);

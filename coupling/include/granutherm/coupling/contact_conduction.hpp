@@ -37,7 +37,7 @@ struct ContactConductionOptions {
   std::vector<double> wall_temperature_K;  ///< per wall index; <= 0 or missing: adiabatic
   /// Empty: LIGGGHTS' area_correction off. Else E_orig [Pa] per DEM material (area_correction yes).
   std::vector<double> youngs_modulus_original;
-  int parallel_min = 2000;  ///< below this many spheres the passes run serially (fork/join cost)
+  int parallel_min = 128;  ///< below this many spheres the passes run serially (fork/join cost)
 };
 
 class ContactConduction {
@@ -80,7 +80,7 @@ class ContactConduction {
   std::vector<double> C_;                            // m c_p per sphere [J/K]
   std::vector<long long> ids_;                       // ids in the order of T_
   std::vector<double> q_;                            // pass 1: flux of each pair slot into pair_a [W]
-  std::vector<double> acc_;                          // per-thread wall heat of a step (padded)
+  std::vector<double> acc_;                          // wall heat of a step per block of pass 2
   std::vector<std::pair<long long, double>> by_id_;  // remap buffer
   long long rebuilds_seen_ = -1;
   long long steps_ = 0;

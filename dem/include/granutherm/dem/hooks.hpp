@@ -43,21 +43,22 @@ struct ForceHookView {
 };
 
 /// A body force applied in every force pass. The engine calls, in this order and for each hook in the
-/// order they were added: prepare() once, serially; apply() on each thread's range of spheres (the same
-/// static ranges as the kick, so sums are the same for a given thread count); finish() once, serially,
-/// with the thread-ordered sums of what apply() accumulated. Work is the trapezoid over the step,
-/// 1/2 (f_n + f_n+1) . v_n+1/2 dt, as for the contacts, so that the ledger closes exactly.
+/// order they were added: prepare() once, serially; apply() on each block of spheres (the kick's blocks of
+/// fixed size, on any thread, each with its own zeroed sums); finish() once, serially, with the sums of
+/// what apply() accumulated, reduced over the blocks in order (the same bits at any thread count). Work is
+/// the trapezoid over the step, 1/2 (f_n + f_n+1) . v_n+1/2 dt, as for the contacts, so that the ledger
+/// closes exactly.
 class ForceHook {
  public:
-  static constexpr int kSums = 4;  ///< per-thread accumulators apply() may use
+  static constexpr int kSums = 4;  ///< per-block accumulators apply() may use
   virtual ~ForceHook() = default;
   virtual std::string name() const = 0;
   /// Serial, before the spheres' forces are final: sums over all granules, the forces on rigid bodies.
   virtual void prepare(const ForceHookView& view) = 0;
-  /// The free spheres [p0, p1) of one thread: add to view.force[p], record view.external_force[p], and
+  /// The free spheres [p0, p1) of one block: add to view.force[p], record view.external_force[p], and
   /// accumulate into sums[0 .. kSums).
   virtual void apply(const ForceHookView& view, int p0, int p1, double* sums) const = 0;
-  /// Serial, after the pass: `sums` reduced over the threads in thread order; adds the pass's work to
+  /// Serial, after the pass: `sums` reduced over the blocks in order; adds the pass's work to
   /// `work` [J] (one or more additions, in the hook's own order).
   virtual void finish(const ForceHookView& view, const double* sums, double& work) = 0;
   /// The hook's own state between two steps: the System's checkpoint writes it and, on restore, gives it
@@ -118,6 +119,22 @@ class AnalyticWalls {
                           SlotCandidates& out) const = 0;
   /// Exact query: every surface within `skin` of the sphere, in the provider's fixed order.
   virtual void query(const Vec3& x, double radius, double phase, double skin, SurfaceHits& out) const = 0;
+  /// Surface groups, so that the wall pass can leave out of a query the parts of the geometry it knows to
+  /// be far (a lower bound of their gap from the last query, the sphere's motion and displacement()):
+  /// surface s belongs to group_of_surface(s) < kMaxGroups, and query_groups() gives, for the groups whose
+  /// bit is set, exactly the results query() gives for their surfaces, in the same order. A provider that
+  /// does not split has one group.
+  static constexpr int kMaxGroups = 4;
+  virtual int group_count() const { return 1; }
+  virtual int group_of_surface(int s) const {
+    (void)s;
+    return 0;
+  }
+  virtual void query_groups(const Vec3& x, double radius, double phase, double skin, uint32_t groups,
+                            SurfaceHits& out) const {
+    out.size = 0;
+    if (groups & 1u) query(x, radius, phase, skin, out);
+  }
   /// Named numbers that identify the geometry: the checkpoint stores them and refuses, naming the first
   /// that differs, a restart on another geometry.
   virtual std::vector<std::pair<std::string, double>> parameters() const = 0;

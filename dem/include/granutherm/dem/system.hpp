@@ -8,7 +8,8 @@
 //   F_c, T_c per contact slot (pass 1), F = sum_c F_c + m g per granule through a CSR index (pass 2)
 //   v += F dt/(2m), w += T dt/(2I); the servo plate sets its velocity from the new wall force.
 // Spheres: I = 2/5 m R^2. Pass 2 sums each granule's contacts in a fixed order, so the trajectory is
-// bitwise identical for any thread count.
+// bitwise identical for any thread count; the ledger's sums are taken per work block of fixed size (pass 1
+// per slot block, pass 2 per particle block) and then over the blocks in order, so they are too.
 // Rigid multi-sphere bodies (rigid_body.hpp): their spheres are skipped by the sphere kicks and drift; the
 // bodies are kicked, moved and rotated by RigidBodies, which places their spheres; pass 2 leaves their
 // contact forces (without gravity) for RigidBodies::finish. Spheres of one body never form a pair.
@@ -26,11 +27,13 @@
 #include <array>
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "granutherm/dem/block_balance.hpp"
 #include "granutherm/dem/checkpoint_error.hpp"
 #include "granutherm/dem/hooks.hpp"
 #include "granutherm/dem/material.hpp"
@@ -325,15 +328,14 @@ class System {
   /// two steps, everything that influences later steps (particles, rigid bodies, contact history, neighbor
   /// and wall slots, walls' positions/velocities/servo state, analytic walls' phase at the last rebuild, the
   /// force hooks' state, ledger, counters, pending removals) as raw bytes, with a magic, a format version,
-  /// the counts and a checksum. restore_checkpoint continues bit-identically (same thread count: the ledger's
-  /// sums are reduced per thread) on a System built for the same case: the same SystemConfig (the skin may be
-  /// 0, then the checkpoint's is taken) and MaterialTable, the same walls added in the same order (shape,
-  /// material and name must match; their state is taken from the checkpoint) and, if the run had one,
-  /// add_analytic_walls with the same provider (the same parameters()) and the same force hooks. Particles
-  /// and bodies it already holds are replaced; it may have stepped. Throws CheckpointError (a
-  /// std::runtime_error) naming the reason for a truncated or corrupted checkpoint, another format version or
-  /// byte order, or a different case; *this is then unchanged. Files: gt::coupling::write_dem_checkpoint
-  /// (atomic).
+  /// the counts and a checksum. restore_checkpoint continues bit-identically (at any thread count) on a
+  /// System built for the same case: the same SystemConfig (the skin may be 0, then the checkpoint's is
+  /// taken) and MaterialTable, the same walls added in the same order (shape, material and name must match;
+  /// their state is taken from the checkpoint) and, if the run had one, add_analytic_walls with the same
+  /// provider (the same parameters()) and the same force hooks. Particles and bodies it already holds are
+  /// replaced; it may have stepped. Throws CheckpointError (a std::runtime_error) naming the reason for a
+  /// truncated or corrupted checkpoint, another format version or byte order, or a different case; *this is
+  /// then unchanged. Files: gt::coupling::write_dem_checkpoint (atomic).
   void save_checkpoint(std::ostream& out) const;
   void restore_checkpoint(std::istream& in);
 
@@ -347,8 +349,9 @@ class System {
   // elastic energy of sphere i's touching contacts (pairs with a partner not leaving, walls) as of the last
   // step; takes the pair contacts out of the partners' last forces (and their bodies')
   double detach_contacts(int i);
-  // The force pass (system_forces.cpp): per thread, the pair pass, the wall pass, then (after a barrier)
-  // the gather of each particle's contacts, the force hooks and the second half kick; then the reductions.
+  // The force pass (system_forces.cpp): blocks of pair slots and of wall slots, then (after a barrier)
+  // blocks of particles (gather of each particle's contacts, force hooks, second half kick), handed to the
+  // threads dynamically; then the reductions over the blocks in order.
   template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
   void compute_forces_t();
   detail::ForcePass force_pass_constants() const;
@@ -357,9 +360,13 @@ class System {
   void pair_pass(const detail::ForcePass& fp, size_t s0, size_t s1, detail::ThreadSums& ts);
   template <class Law>
   void wall_pass(const detail::ForcePass& fp, size_t s0, size_t s1, detail::ThreadSums& ts);
+  uint32_t query_groups(const detail::ForcePass& fp, int p, double* budget) const;
+  void set_wall_budgets(const detail::ForcePass& fp, const SurfaceHits& hits, uint32_t asked,
+                        double* budget) const;
   void gather(int p0, int p1);
+  void wall_forces();
   void kick(const detail::ForcePass& fp, int p0, int p1, detail::ThreadSums& ts);
-  void finish_force_pass(const detail::ForcePass& fp, const std::vector<double>& acc,
+  void finish_force_pass(const detail::ForcePass& fp, int blocks,
                          const std::vector<detail::ThreadSums>& threads, const ForceHookView& hooks);
   Vec3 shift_vector(uint8_t code) const { return shifts_[code]; }
   [[noreturn]] void fail(const std::string& cause, int particle, const std::string& contact,
@@ -420,6 +427,20 @@ class System {
 
   // Not state (not in the checkpoint): the opt-in profile of the steps' parts (set_step_profile).
   StepProfile* profile_ = nullptr;
+  // the threads' ranges of particle blocks for the contacts and for the particles' own loops (load balance
+  // only: not state, not written)
+  detail::BlockBalance contact_balance_, particle_balance_;
+  std::vector<double> block_sums_;  // the force pass's ledger sums per work block (scratch, not written)
+  // Query skipping of the analytic walls (wall_pass): per sphere and surface group, a lower bound of the
+  // gap, reduced each step by the sphere's and the surfaces' motion; a group is queried only when its bound
+  // is <= 0. Reset at every rebuild and restore (then every sphere is queried in full); not state.
+  std::vector<double> wall_budget_;
+  double analytic_phase_last_ = std::numeric_limits<double>::quiet_NaN();
+  std::array<uint8_t, AnalyticWalls::kMaxSurfaces> group_of_{};  // the analytic walls' surface groups
+  void reset_wall_budgets() {
+    wall_budget_.clear();
+    analytic_phase_last_ = std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 }  // namespace gt::dem

@@ -38,6 +38,12 @@ class ScrewBarrelWalls final : public dem::AnalyticWalls {
                   dem::SlotCandidates& out) const override;
   void query(const dem::Vec3& x, double radius, double phase, double skin,
              dem::SurfaceHits& out) const override;
+  /// Groups: 0 the barrel's surfaces (bore, grooves, hopper rim, end plate, flange), 1 the screw's root,
+  /// 2 the flight (flanks, tip, edges, fillets, end face and rim: the costly part of a query).
+  int group_count() const override { return 3; }
+  int group_of_surface(int s) const override;
+  void query_groups(const dem::Vec3& x, double radius, double phase, double skin, uint32_t groups,
+                    dem::SurfaceHits& out) const override;
   std::vector<std::pair<std::string, double>> parameters() const override;
 
  private:

@@ -189,6 +189,14 @@ struct ProfilePiece {
 Eigen::Vector3d lab_to_screw(const Eigen::Vector3d& p_lab, double phi);
 Eigen::Vector3d screw_to_lab(const Eigen::Vector3d& p_screw, double phi);
 
+/// The parts of a ScrewBarrelGeometry query: a caller that knows a part is far (a lower bound of its gap)
+/// leaves it out; the other parts' results are the same, in the same order.
+struct QueryParts {
+  bool barrel = true;  ///< bore, grooves, hopper rim, end plate, flange
+  bool root = true;    ///< the screw's root cylinder
+  bool flight = true;  ///< the flight: flanks, tip, edges, fillets, end face and its rim
+};
+
 class ScrewBarrelGeometry {
  public:
   /// Throws std::invalid_argument naming the inconsistent parameter.
@@ -216,10 +224,11 @@ class ScrewBarrelGeometry {
   bool may_touch(const Eigen::Vector3d& p_lab, double radius, double phi, double skin = 0.0) const;
 
   /// All wall candidates with gap < skin, appended to out (lab frame). phi: screw angle.
-  void query(const Eigen::Vector3d& p_lab, double radius, double phi, WallContacts& out,
-             double skin = 0.0) const;
+  void query(const Eigen::Vector3d& p_lab, double radius, double phi, WallContacts& out, double skin = 0.0,
+             QueryParts parts = QueryParts()) const;
   /// Screw surfaces only (root, flight), in the screw frame (velocity omega x r in the screw frame).
-  void query_screw(const Eigen::Vector3d& p_screw, double radius, WallContacts& out, double skin = 0.0) const;
+  void query_screw(const Eigen::Vector3d& p_screw, double radius, WallContacts& out, double skin = 0.0,
+                   QueryParts parts = QueryParts()) const;
   /// Barrel, grooves, hopper rim, end plate, in the lab frame; all at rest here (a turning end plate gets
   /// its velocity omega x r in query()).
   void query_barrel(const Eigen::Vector3d& p_lab, double radius, WallContacts& out, double skin = 0.0) const;
