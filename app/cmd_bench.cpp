@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `granutherm bench NAME [-j THREADS] [--steps N]`: the shared benchmark cases (../shared/bench).
 // Last line: "NAME: P particles, S steps, T threads, R particle-steps/s" (docs/design.md#bench-line).
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
@@ -75,6 +76,8 @@ void register_bench(CLI::App& app, Action& action) {
   cmd->add_flag("--profile", opt->profile,
                 "also print the wall time of each part of the timed steps (pair pass, gather, ...)");
   cmd->callback([&action, opt, name, law] {  // name: keeps the option target alive
+    // a benchmark times the thread count it is given (no fall-back to one thread: thread_choice.hpp)
+    setenv("GT_FIXED_THREADS", "1", 1);
     if (*name == "b2") {
       const bool law_given = law->count() > 0;
       action = [opt, law_given] { return run_b2(*opt, law_given); };

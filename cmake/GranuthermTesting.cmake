@@ -15,11 +15,12 @@ function(gt_add_test)
   # "io"), so apply them after discovery, to the test list the discovery script sets (<exe>_TESTS).
   set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${T_NAME}_labels.cmake")
   # Environment: one OpenMP thread per test unless a test asks for more (ctest runs nproc tests at once),
-  # and passive waiting, so that a test that does ask for more threads does not spin against the other
-  # jobs for the same cores (the force pass has barriers every step; spinning on a shared core costs a
-  # time slice each).
+  # passive waiting, so that a test that does ask for more threads does not spin against the other jobs
+  # for the same cores (the force pass has barriers every step; spinning on a shared core costs a time
+  # slice each), and fixed thread counts (GT_FIXED_THREADS: a test of 2 threads runs 2, never the
+  # one-thread fall-back of dem/thread_choice.hpp, which tests/dem tests on its own).
   file(WRITE "${labels_file}"
        "foreach(t IN LISTS ${T_NAME}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${T_LABELS}\" "
-       "ENVIRONMENT \"OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive\")\nendforeach()\n")
+       "ENVIRONMENT \"OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;GT_FIXED_THREADS=1\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
 endfunction()

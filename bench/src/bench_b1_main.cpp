@@ -5,6 +5,7 @@
 // Runs B1 (--heat: its heat variant, "b1-heat") and prints the contract lines
 // (last: "b1: P particles, S steps, T threads, R particle-steps/s", "b1-heat: ..." for --heat).
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "granutherm/common/error.hpp"
 
 int main(int argc, char** argv) {
+  setenv("GT_FIXED_THREADS", "1", 1);  // time the thread count given (no fall-back: thread_choice.hpp)
   gt::bench::B1Options o;
   bool verbose = false;
   bool pellets = false;

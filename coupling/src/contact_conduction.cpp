@@ -153,7 +153,7 @@ void ContactConduction::step_t(const dem::System& sys) {
   double* __restrict ACC = acc_.data();
   const double dt = sys.dt();
 
-#pragma omp parallel if (n > o_.parallel_min)
+#pragma omp parallel if (n > o_.parallel_min) num_threads(std::max(1, sys.step_threads()))
   {
     const int t = omp_get_thread_num(), nth = omp_get_num_threads();
     // pass 1: pair slots, flux into pair_a from the temperatures before this step. LIGGGHTS' lens area

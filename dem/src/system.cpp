@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -98,6 +99,8 @@ Wall& Wall::with_servo(double target_force, double vmax, double kp) {
 System::System(SystemConfig config, MaterialTable materials) : cfg_(config), mats_(std::move(materials)) {
   if (!(cfg_.dt > 0)) throw std::invalid_argument("SystemConfig.dt must be > 0 (see compute_time_step)");
   if (cfg_.skin < 0) throw std::invalid_argument("SystemConfig.skin must be >= 0");
+  if (const char* fixed = std::getenv("GT_FIXED_THREADS"); fixed && std::string(fixed) == "1")
+    adaptive_threads_ = false;
   for (int k = 0; k < 3; ++k)
     if (!(cfg_.box.hi[k] > cfg_.box.lo[k])) throw std::invalid_argument("SystemConfig.box: need hi > lo");
   const int nm = mats_.size();
@@ -367,8 +370,12 @@ void System::step() {
     for (int k = 0; k < 3; ++k) plen[k] = box.periodic[k] ? box.hi[k] - box.lo[k] : 0.0;
     bodies_.kick_drift(p_, dt, plen);
   }
-  // each thread drifts the particles it kicked in the last force pass (block_balance.hpp)
-  const int T = n > kParallelMin ? omp_get_max_threads() : 1;
+  // each thread drifts the particles it kicked in the last force pass (block_balance.hpp); the step's
+  // thread count (thread_choice.hpp) holds for its force pass too
+  const double step_start = omp_get_wtime();
+  const int cap = omp_get_max_threads();
+  step_threads_ = n <= kParallelMin ? 1 : adaptive_threads_ ? thread_choice_.threads(cap) : cap;
+  const int T = step_threads_;
   particle_balance_.prepare(T, (n + kParticleBlock - 1) / kParticleBlock);
 #pragma omp parallel num_threads(T) reduction(max : maxd2) reduction(min : bad)
   for (int v = omp_get_thread_num(); v < T; v += omp_get_num_threads()) {
@@ -426,6 +433,7 @@ void System::step() {
     WL.velocity = v * WL.normal;
   }
   if (prof) lap(prof, &StepProfile::servo), ++prof->steps;
+  if (n > kParallelMin && adaptive_threads_) thread_choice_.record(omp_get_wtime() - step_start);
 }
 
 void System::run(long long nsteps) {

@@ -55,9 +55,10 @@ constexpr int kShiftCodes = 27;
                 "a member of " #T                                                           \
                 " was added or removed: add it to the checkpoint (system_checkpoint.cpp), " \
                 "bump kVersion, then update this size")
-// 2768 + profile_ (a benchmark's clock), contact/particle_balance_ (the threads' shares) and block_sums_
-// (scratch of a force pass): none of them is state, none is written
-GT_CKPT_SIZE(System, 3008);
+// 2768 + profile_ (a benchmark's clock), contact/particle_balance_ (the threads' shares), block_sums_
+// (scratch of a force pass), wall_budget_, analytic_phase_last_ and group_of_ (the wall pass's query
+// skipping), thread_choice_ and step_threads_ (the threads of a step): none of them is state, none is written
+GT_CKPT_SIZE(System, 3064);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 216);

@@ -227,7 +227,6 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   for (size_t s = s0; s < s1; ++s) {
     const int p = wp_[s], w = ww_[s];
     const Wall& WL = walls_[w];
-    const Vec3 rel = X[p] - WL.point;
     // 1. distance and normal
     double dist;
     Vec3 en;
@@ -263,6 +262,8 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       if (k >= 0) {
         dist = hits.items[k].distance;
         en = hits.items[k].normal;
+      } else if (!wtouch_[s]) {  // not within the skin, and no contact to end
+        continue;
       } else {  // left the skin or the surface's region: separated; normal of the last force
         dist = std::numeric_limits<double>::infinity();
         const double fm = norm(wF_[s]);
@@ -272,6 +273,7 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       dist = plane_distance(WL, X[p]);
       en = WL.normal;
     } else {
+      const Vec3 rel = X[p] - WL.point;
       const Vec3 rad = rel - dot(rel, WL.normal) * WL.normal;
       const double rho = norm(rad);
       const double sg = WL.shape == Wall::Shape::cylinder_inside ? -1.0 : 1.0;
@@ -407,13 +409,6 @@ void System::kick(const ForcePass& fp, int p0, int p1, ThreadSums& ts) {
   }
 }
 
-// The work blocks of a force pass (system_internal.hpp): pair blocks, then wall blocks, then particle
-// blocks, each with its own block of ledger sums in `acc`.
-struct ForceBlocks {
-  int pair = 0, wall = 0, particle = 0;
-  int total() const { return pair + wall + particle; }
-};
-
 template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
 void System::compute_forces_t() {
   using Law = ContactLaw<NL, TS, RM>;
@@ -455,7 +450,7 @@ void System::compute_forces_t() {
   // (block_balance.hpp): for the contacts, the pair and wall blocks of the particles in its range of
   // contact_balance_; then, for the gather and kick, its range of particle_balance_ (the same one the drift
   // of the next step takes). The blocks' sums do not depend on which thread did them.
-  const int T = n > kParallelMin ? nt : 1;
+  const int T = std::min(nt, n > kParallelMin ? step_threads_ : 1);
   contact_balance_.prepare(T, B.particle);
   particle_balance_.prepare(T, B.particle);
   std::vector<int> pair_cut(static_cast<size_t>(T) + 1, B.pair), wall_cut(static_cast<size_t>(T) + 1, B.wall);
@@ -530,13 +525,13 @@ void System::compute_forces_t() {
   lap(prof, &StepProfile::join);
   contact_balance_.rebalance();
   particle_balance_.rebalance();
-  finish_force_pass(fp, B.total(), threads, hv);
+  finish_force_pass(fp, B, threads, hv);
   lap(prof, &StepProfile::finish);
 }
 
 // Failures, large overlaps and missed contacts; the ledger's sums reduced over the blocks in order.
-void System::finish_force_pass(const ForcePass& fp, int blocks, const std::vector<ThreadSums>& threads,
-                               const ForceHookView& hv) {
+void System::finish_force_pass(const ForcePass& fp, const ForceBlocks& blocks,
+                               const std::vector<ThreadSums>& threads, const ForceHookView& hv) {
   if (!fp.setup)
     for (const ThreadSums& t : threads) {
       large_overlap_max_ = std::max(large_overlap_max_, t.large.max_fraction);
@@ -578,8 +573,26 @@ void System::finish_force_pass(const ForcePass& fp, int blocks, const std::vecto
   const int nw = num_walls();
   const size_t stride = static_cast<size_t>(L.stride());
   std::vector<double> sum(stride, 0.0);
-  for (size_t b = 0; b < static_cast<size_t>(blocks); ++b)
-    for (size_t k = 0; k < stride; ++k) sum[k] += block_sums_[b * stride + k];
+  // each kind of block adds only the terms it writes (the others hold zeros: the same sums)
+  auto add = [&](int b0, int b1, int k0, int k1) {
+    for (int b = b0; b < b1; ++b)
+      for (int k = k0; k < k1; ++k) sum[k] += block_sums_[static_cast<size_t>(b) * stride + k];
+  };
+  const int pb = blocks.pair, wb = pb + blocks.wall, nb = wb + blocks.particle, M = kNumMechanisms;
+  for (int b = 0; b < nb; ++b) {
+    if (b < pb) {  // pair blocks: class 0's dissipation, the elastic energy, the touching count
+      add(b, b + 1, L.diss(0, 0), L.diss(0, 0) + M);
+      add(b, b + 1, L.elastic(), L.elastic() + 1);
+      add(b, b + 1, L.touching(), L.touching() + 1);
+    } else if (b < wb) {  // wall blocks: the walls' dissipation and drive work, the elastic energy
+      add(b, b + 1, L.diss(1, 0), L.diss(L.ncls, 0));
+      add(b, b + 1, L.drive(0), L.drive(nw));
+      add(b, b + 1, L.elastic(), L.elastic() + 1);
+    } else {  // particle blocks: the energies of the kick, the force hooks' sums
+      add(b, b + 1, L.kinetic(), L.potential() + 1);
+      add(b, b + 1, L.hook(0), L.hook(L.nhooks));
+    }
+  }
   for (int c = 0; c < L.ncls; ++c)
     for (int m = 0; m < kNumMechanisms; ++m) ledger_.dissipated[c][m] += sum[L.diss(c, m)];
   for (int w = 0; w < nw; ++w) ledger_.wall_work[w] += sum[L.drive(w)];
@@ -592,10 +605,13 @@ void System::finish_force_pass(const ForcePass& fp, int blocks, const std::vecto
   touching_pairs_ = static_cast<long long>(sum[L.touching()]);
 }
 
-// Each wall's force and moment from its contacts, summed in slot order.
+// Each wall's force and moment from its contacts, summed in slot order (a slot that does not touch holds a
+// zero force and moment: leaving it out changes no value, at most the sign of a sum that is zero).
 void System::wall_forces() {
   for (int w = 0; w < num_walls(); ++w) wall_force_[w] = {}, wall_moment_[w] = {};
+  const uint8_t* __restrict touch = wtouch_.data();
   for (size_t s = 0; s < wp_.size(); ++s) {
+    if (!touch[s]) continue;
     wall_force_[ww_[s]] -= wF_[s];
     wall_moment_[ww_[s]] += wtq_[s];
   }

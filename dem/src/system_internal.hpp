@@ -94,6 +94,13 @@ struct LargeOverlaps {
   long long contact_steps = 0;
 };
 
+// The work blocks of a force pass (the sizes above): pair blocks, then wall blocks, then particle
+// blocks, each with its own block of ledger sums in `acc`.
+struct ForceBlocks {
+  int pair = 0, wall = 0, particle = 0;
+  int total() const { return pair + wall + particle; }
+};
+
 // The constants of one force pass.
 struct ForcePass {
   bool setup = false;  // the setup pass of the first step: forces of the initial state, no kick, no history

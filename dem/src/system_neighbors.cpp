@@ -182,7 +182,7 @@ void System::rebuild() {
           }
         }
   };
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     visit(i, [&](int, uint8_t) { ++c; });
@@ -192,7 +192,7 @@ void System::rebuild() {
   const size_t ns = static_cast<size_t>(count[n]);
   std::vector<int> na(ns), nb(ns);
   std::vector<uint8_t> nshift(ns);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
   for (int i = 0; i < n; ++i) {
     int k = count[i];
     visit(i, [&](int j, uint8_t code) {
@@ -230,7 +230,7 @@ void System::rebuild() {
     build_index(nold, live, oka);
     std::vector<uint8_t> matched(nold, 0);
     std::vector<int> src(ns, -1);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
     for (size_t s = 0; s < ns; ++s) {
       const long long ka = p_.id[na[s]], kb = p_.id[nb[s]];
       for (int e = idx_start[ka]; e < idx_start[ka + 1]; ++e) {
@@ -280,7 +280,7 @@ void System::rebuild() {
   // analytic walls: one slot per candidate (surface, occurrence), after the plane/cylinder slots
   const double phase = analytic_phase();
   std::vector<int> wcount(n + 1, 0);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     for (int w = 0; w < nw; ++w) c += wall_distance(w, p_.x[i]) < p_.radius[i] + skin;
@@ -295,7 +295,7 @@ void System::rebuild() {
   const size_t nws = static_cast<size_t>(wcount[n]);
   std::vector<int> nwp(nws), nww(nws);
   std::vector<uint8_t> nwsurf(nws, kNoSurface), nwocc(nws, 0);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
   for (int i = 0; i < n; ++i) {
     int k = wcount[i];
     for (int w = 0; w < nw; ++w)
@@ -316,7 +316,7 @@ void System::rebuild() {
     std::vector<uint8_t> matched(nwold, 0), t(nws, 0);
     std::vector<Vec3> sh(nws), ro(nws), F(nws), T(nws), tq(nws);
     std::vector<double> dm(nws, 0.0), un(nws, 0.0), uel(nws, 0.0), di(nws, 0.0), dl(nws, 0.0);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > kParallelMin) num_threads(step_threads_)
     for (size_t s = 0; s < nws; ++s) {
       const long long k = p_.id[nwp[s]];
       for (int e = idx_start[k]; e < idx_start[k + 1]; ++e) {

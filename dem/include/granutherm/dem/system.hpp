@@ -39,6 +39,7 @@
 #include "granutherm/dem/material.hpp"
 #include "granutherm/dem/rigid_body.hpp"
 #include "granutherm/dem/step_profile.hpp"
+#include "granutherm/dem/thread_choice.hpp"
 #include "granutherm/dem/vec3.hpp"
 
 namespace gt::dem {
@@ -122,6 +123,7 @@ struct StepParams {
 
 namespace detail {
 struct ForcePass;
+struct ForceBlocks;
 struct ThreadSums;
 }  // namespace detail
 
@@ -297,6 +299,13 @@ class System {
     return p_;
   }
   int num_walls() const { return static_cast<int>(walls_.size()); }
+  /// Threads of the last step (thread_choice.hpp: the cap, or one where that was faster); a coupled pass
+  /// of the same step (contact conduction) uses as many.
+  int step_threads() const { return step_threads_; }
+  /// Adaptive (the default): a step uses one thread where the probes found that faster than the cap
+  /// (thread_choice.hpp). Off: every step uses the cap (benchmarks, tests of the parallel path). The
+  /// environment variable GT_FIXED_THREADS=1 turns it off for every System of a process.
+  void set_adaptive_threads(bool on) { adaptive_threads_ = on; }
   const Wall& wall(int w) const { return walls_.at(w); }
   Wall& wall_mutable(int w) { return walls_.at(w); }
 
@@ -366,7 +375,7 @@ class System {
   void gather(int p0, int p1);
   void wall_forces();
   void kick(const detail::ForcePass& fp, int p0, int p1, detail::ThreadSums& ts);
-  void finish_force_pass(const detail::ForcePass& fp, int blocks,
+  void finish_force_pass(const detail::ForcePass& fp, const detail::ForceBlocks& blocks,
                          const std::vector<detail::ThreadSums>& threads, const ForceHookView& hooks);
   Vec3 shift_vector(uint8_t code) const { return shifts_[code]; }
   [[noreturn]] void fail(const std::string& cause, int particle, const std::string& contact,
@@ -430,6 +439,9 @@ class System {
   // the threads' ranges of particle blocks for the contacts and for the particles' own loops (load balance
   // only: not state, not written)
   detail::BlockBalance contact_balance_, particle_balance_;
+  detail::ThreadChoice thread_choice_;  // threads of a step: the cap, or one when that is faster
+  int step_threads_ = 1;                // this step's
+  bool adaptive_threads_ = true;
   std::vector<double> block_sums_;  // the force pass's ledger sums per work block (scratch, not written)
   // Query skipping of the analytic walls (wall_pass): per sphere and surface group, a lower bound of the
   // gap, reduced each step by the sphere's and the surfaces' motion; a group is queried only when its bound
