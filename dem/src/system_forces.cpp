@@ -409,32 +409,58 @@ void System::kick(const ForcePass& fp, int p0, int p1, ThreadSums& ts) {
   }
 }
 
+// The work blocks of a force pass for T threads: their counts, the wall blocks' first slots (on a
+// particle boundary, so that no particle's analytic query is made twice), and each thread's first pair and
+// wall block, from its range of particle blocks in contact_balance_ (prepared here, with
+// particle_balance_).
+ForceBlocks System::force_blocks(int T) {
+  const int n = static_cast<int>(p_.size());
+  const size_t ns = pa_.size(), nws = wp_.size();
+  ForceBlocks B;
+  B.pair = static_cast<int>((ns + kPairBlock - 1) / kPairBlock);
+  B.wall = static_cast<int>((nws + kWallBlock - 1) / kWallBlock);
+  B.particle = (n + kParticleBlock - 1) / kParticleBlock;
+  B.wall_start.assign(static_cast<size_t>(B.wall) + 1, nws);
+  for (int b = 0; b < B.wall; ++b) {
+    const auto first = std::lower_bound(wstart_.begin(), wstart_.end(), static_cast<int>(b * kWallBlock));
+    B.wall_start[b] = first == wstart_.end() ? nws : static_cast<size_t>(*first);
+  }
+  contact_balance_.prepare(T, B.particle);
+  particle_balance_.prepare(T, B.particle);
+  B.pair_cut.assign(static_cast<size_t>(T) + 1, B.pair);
+  B.wall_cut.assign(static_cast<size_t>(T) + 1, B.wall);
+  for (int v = 1; v < T; ++v) {
+    const int p = std::min(n, contact_balance_.begin(v) * kParticleBlock);
+    // pair slots are in the order of their lower particle index (binary search); wall slots in particle
+    // order
+    size_t lo = 0, hi = ns;
+    while (lo < hi) {
+      const size_t mid = (lo + hi) / 2;
+      if (std::min(pa_[mid], pb_[mid]) < p)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    B.pair_cut[v] = static_cast<int>((lo + kPairBlock / 2) / kPairBlock);
+    const size_t ws = p < n && static_cast<size_t>(p) < wstart_.size() ? wstart_[p] : nws;
+    B.wall_cut[v] = static_cast<int>(std::lower_bound(B.wall_start.begin(), B.wall_start.end() - 1, ws) -
+                                     B.wall_start.begin());
+  }
+  B.pair_cut[0] = B.wall_cut[0] = 0;
+  for (int v = 1; v <= T; ++v) {
+    B.pair_cut[v] = std::max(B.pair_cut[v], B.pair_cut[v - 1]);
+    B.wall_cut[v] = std::max(B.wall_cut[v], B.wall_cut[v - 1]);
+  }
+  return B;
+}
+
 template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
 void System::compute_forces_t() {
   using Law = ContactLaw<NL, TS, RM>;
   const ForcePass fp = force_pass_constants();
   const int nt = omp_get_max_threads();
   const int n = static_cast<int>(p_.size());
-  const size_t ns = pa_.size(), nws = wp_.size();
-  const ForceBlocks B{.pair = static_cast<int>((ns + kPairBlock - 1) / kPairBlock),
-                      .wall = static_cast<int>((nws + kWallBlock - 1) / kWallBlock),
-                      .particle = (n + kParticleBlock - 1) / kParticleBlock};
-  // wall blocks start at a particle's first slot, so that no particle's analytic query is made twice
-  std::vector<size_t> wall_start(static_cast<size_t>(B.wall) + 1, nws);
-  for (int b = 0; b < B.wall; ++b) {
-    const auto first = std::lower_bound(wstart_.begin(), wstart_.end(), static_cast<int>(b * kWallBlock));
-    wall_start[b] = first == wstart_.end() ? nws : static_cast<size_t>(*first);
-  }
-  const size_t stride = static_cast<size_t>(fp.L.stride());
-  // each block zeroes its own sums (on its thread); the buffer grows at a rebuild now and then
-  if (block_sums_.size() < static_cast<size_t>(B.total()) * stride)
-    block_sums_.resize(static_cast<size_t>(B.total()) * stride);
-  double* const acc = block_sums_.data();
-  auto sums_of = [&](int block) {
-    double* a = acc + static_cast<size_t>(block) * stride;
-    std::fill(a, a + stride, 0.0);
-    return a;
-  };
+  const size_t ns = pa_.size();
   std::vector<ThreadSums> threads(static_cast<size_t>(nt));
   // the analytic walls' gap bounds (zero: query in full after a rebuild or restore)
   if (analytic_ && wall_budget_.size() != static_cast<size_t>(n) * AnalyticWalls::kMaxGroups)
@@ -451,30 +477,19 @@ void System::compute_forces_t() {
   // contact_balance_; then, for the gather and kick, its range of particle_balance_ (the same one the drift
   // of the next step takes). The blocks' sums do not depend on which thread did them.
   const int T = std::min(nt, n > kParallelMin ? step_threads_ : 1);
-  contact_balance_.prepare(T, B.particle);
-  particle_balance_.prepare(T, B.particle);
-  std::vector<int> pair_cut(static_cast<size_t>(T) + 1, B.pair), wall_cut(static_cast<size_t>(T) + 1, B.wall);
-  for (int v = 0; v < T; ++v) {
-    const int p = std::min(n, contact_balance_.begin(v) * kParticleBlock);
-    // pair slots are in the order of their lower particle index; wall slots in particle order
-    size_t lo = 0, hi = ns;
-    while (lo < hi) {
-      const size_t mid = (lo + hi) / 2;
-      if (std::min(pa_[mid], pb_[mid]) < p)
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    pair_cut[v] = v == 0 ? 0 : static_cast<int>((lo + kPairBlock / 2) / kPairBlock);
-    const size_t ws = p < n && static_cast<size_t>(p) < wstart_.size() ? wstart_[p] : nws;
-    wall_cut[v] = v == 0 ? 0
-                         : static_cast<int>(std::lower_bound(wall_start.begin(), wall_start.end() - 1, ws) -
-                                            wall_start.begin());
-  }
-  for (int v = 1; v <= T; ++v) {
-    pair_cut[v] = std::max(pair_cut[v], pair_cut[v - 1]);
-    wall_cut[v] = std::max(wall_cut[v], wall_cut[v - 1]);
-  }
+  const ForceBlocks B = force_blocks(T);
+  const std::vector<size_t>& wall_start = B.wall_start;
+  const std::vector<int>&pair_cut = B.pair_cut, &wall_cut = B.wall_cut;
+  const size_t stride = static_cast<size_t>(fp.L.stride());
+  // each block zeroes its own sums (on its thread); the buffer grows at a rebuild now and then
+  if (block_sums_.size() < static_cast<size_t>(B.total()) * stride)
+    block_sums_.resize(static_cast<size_t>(B.total()) * stride);
+  double* const acc = block_sums_.data();
+  auto sums_of = [&](int block) {
+    double* a = acc + static_cast<size_t>(block) * stride;
+    std::fill(a, a + stride, 0.0);
+    return a;
+  };
 #pragma omp parallel num_threads(T)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();

@@ -98,6 +98,8 @@ struct LargeOverlaps {
 // blocks, each with its own block of ledger sums in `acc`.
 struct ForceBlocks {
   int pair = 0, wall = 0, particle = 0;
+  std::vector<size_t> wall_start;       // first slot of each wall block, and the end
+  std::vector<int> pair_cut, wall_cut;  // each thread's first pair / wall block, and the end
   int total() const { return pair + wall + particle; }
 };
 

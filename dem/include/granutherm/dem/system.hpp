@@ -364,6 +364,7 @@ class System {
   template <NormalLaw NL, TangentialStiffness TS, RollingModel RM>
   void compute_forces_t();
   detail::ForcePass force_pass_constants() const;
+  detail::ForceBlocks force_blocks(int threads);
   ForceHookView force_hook_view(const detail::ForcePass& fp);
   template <class Law>
   void pair_pass(const detail::ForcePass& fp, size_t s0, size_t s1, detail::ThreadSums& ts);
