@@ -13,3 +13,6 @@ gt_add_test(NAME test_dem_checkpoint_file SOURCES test_checkpoint_file.cpp LIBS 
 # Checkpoint/restart of the feed-section run through the binary (docs/restart.md).
 gt_add_test(NAME test_feed_restart SOURCES test_feed_restart.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
 add_dependencies(test_feed_restart granutherm)
+# `granutherm bench b3 --start RUN`: the test stand's benchmark from a run's checkpoint, through the binary.
+gt_add_test(NAME test_bench_b3 SOURCES test_bench_b3.cpp LABELS unit feed)
+add_dependencies(test_bench_b3 granutherm)
