@@ -7,7 +7,7 @@
 # usage: bench/b3/compare_liggghts_b3.sh [steps (2000)] [runs per code, law and thread count (3)] [thread counts ("1 2")]
 # env:   GT_EXE   granutherm binary (default build/app/granutherm of this repo)
 #        B3_CACHE the fills and LIGGGHTS' inputs (bench/b3/prepare_b3.sh; default /tmp/granutherm_b3). The fills
-#                 take about an hour per law and are not made here: run `bench/b3/prepare_b3.sh fill` first
+#                 take about half an hour per law (one core) and are not made here: run `bench/b3/prepare_b3.sh fill` first
 #        B3_LAWS  the contact laws (default "hertz_mindlin hysteretic"): ours from the fill made with that law;
 #                 LIGGGHTS with gran model hertz, or for hysteretic in.b3's hooke/stiffness counterpart
 #        OMP_WAIT_POLICY for ours (default passive), OMPI_MCA_mpi_yield_when_idle for LIGGGHTS' MPI (default 1):

@@ -6,7 +6,7 @@
 # env:   B3_LAW     hertz_mindlin (default: gran model hertz, from the Hertz-Mindlin fill) or hysteretic (in.b3's
 #                   counterpart of granutherm's hysteretic law, from the hysteretic fill)
 #        B3_CACHE   the fills, meshes and data files (bench/b3/prepare_b3.sh; default /tmp/granutherm_b3). The
-#                   fills must exist (prepare_b3.sh fill: about an hour per law); the rest is made here once
+#                   fills must exist (prepare_b3.sh fill: about half an hour per law); the rest is made here once
 #        GT_EXE     granutherm binary (only for prepare_b3.sh's checks; default build/app/granutherm)
 #        B3_KEEP=1  keep the scratch folder (log.txt, out.txt) and print its path
 #        B3_WARMUP  untimed steps before the timed run (default 200, as granutherm's bench)
