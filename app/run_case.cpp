@@ -9,10 +9,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -82,6 +84,41 @@ void print_feed_heat(const io::Json& s) {
   }
 }
 
+// Pinches (dem/guards.hpp): contact-steps beyond the pinch level that did not stop the run.
+void print_pinches(const io::Json& p) {
+  if (p.at("contact_steps").as_int() == 0) return;
+  const auto& L = p.at("largest");
+  const auto& x = L.at("position_m");
+  fmt::print(
+      "  pinches                   {} contact-steps beyond {:.0f} % of the radius (the contact law's "
+      "small-strain "
+      "basis is far exceeded there), {:.2g} % of the dissipation; the largest {:.1f} %, granule {} - {} at z "
+      "= "
+      "{:.1f} mm, t = {:.4g} s\n",
+      p.at("contact_steps").as_int(), 100.0 * p.at("above_fraction_of_radius").as_double(),
+      100.0 * p.at("share_of_dissipation").as_double(), 100.0 * L.at("fraction_of_radius").as_double(),
+      L.at("granule").as_int(),
+      L.contains("partner_granule") ? "granule " + std::to_string(L.at("partner_granule").as_int())
+                                    : L.at("surface").as_string(),
+      1e3 * x.at(2).as_double(), L.at("time_s").as_double());
+  for (const auto& s : p.at("by_surface").as_array())
+    fmt::print("    {:<22}  {} contact-steps, at most {:.1f} %, {:.3g} J ({:.2g} % of its dissipation)\n",
+               s.at("surface").as_string(), s.at("contact_steps").as_int(),
+               100.0 * s.at("max_fraction_of_radius").as_double(), s.at("dissipated_J").as_double(),
+               100.0 * s.at("share_of_surface_dissipation").as_double());
+  // where along the screw: the three bins with the most
+  std::vector<io::Json> bins(p.at("along_z").as_array().begin(), p.at("along_z").as_array().end());
+  std::stable_sort(bins.begin(), bins.end(), [](const io::Json& a, const io::Json& b) {
+    return a.at("contact_steps").as_int() > b.at("contact_steps").as_int();
+  });
+  std::string where;
+  for (size_t k = 0; k < std::min<size_t>(3, bins.size()); ++k)
+    where +=
+        fmt::format("{}z {:.1f} to {:.1f} mm: {}", k ? "; " : "", 1e3 * bins[k].at("z_from_m").as_double(),
+                    1e3 * bins[k].at("z_to_m").as_double(), bins[k].at("contact_steps").as_int());
+  fmt::print("    most along the axis      {}\n", where);
+}
+
 void print_answers(const io::Json& s) {
   fmt::print("\nanswers ({:.4g} s simulated, {} granules, {} threads, wall time {:.1f} s)\n",
              s.at("simulated_time_s").as_double(), s.at("granules").at("count").as_int(),
@@ -131,14 +168,7 @@ void print_answers(const io::Json& s) {
     else
       fmt::print("  outlet zone               mean force {:.4g} N of the set {:.4g} N (p x channel area)\n",
                  f.at("outlet_zone_force_mean_N").as_double(), f.at("outlet_zone_force_set_N").as_double());
-    if (f.contains("large_overlaps") && f.at("large_overlaps").at("contact_steps").as_int() > 0) {
-      const auto& lo = f.at("large_overlaps");
-      fmt::print(
-          "  large overlaps            {} contact-steps beyond {:.0f} % of the radius, at most {:.1f} % (the "
-          "contact law's small-strain basis is far exceeded there)\n",
-          lo.at("contact_steps").as_int(), 100.0 * lo.at("above_fraction_of_radius").as_double(),
-          100.0 * lo.at("max_fraction_of_radius").as_double());
-    }
+    if (f.contains("pinches")) print_pinches(f.at("pinches"));
     const auto& e = s.at("power_estimator_W");
     fmt::print("  seed estimator P_i        barrel {:.4g} W, screw {:.4g} W, granule {:.4g} W\n",
                e.at("barrel").as_double(), e.at("screw").as_double(), e.at("granule").as_double());

@@ -24,11 +24,11 @@ plan:
     Specific drive power of the reduced 30 mm test stand against screw speed, back pressure and screw
     friction (face-centred CCD, 14 points, quadratic model with 4 residual degrees of freedom).
   base_case: quickstart.yaml
-  # the overlap guard at 80 % of the radius: at 100-164 bar and 395-640 rpm granules pinched between the flight
-  # and the hopper window's downstream edge pass 45 % for a moment and then escape (the quickstart at 100 bar /
-  # screw friction 0.2: stopped at 0.34 s with the guard at 45 %, ran to the end with 80 %, ledger closed to
-  # 2e-6); the DEM cannot cut a granule as the real edge does (docs/feed-section.md, Limits)
-  set: ["output.frame_interval=20 ms", "numerics.dem.max_overlap_fraction=0.8"]
+  # at 100-164 bar and 395-640 rpm granules pinched between the flight and the hopper window's downstream
+  # edge pass 45 % of the radius for a moment and then escape (the quickstart at 100 bar / screw friction 0.2,
+  # ledger closed to 2e-6); the DEM cannot cut a granule as the real edge does (docs/feed-section.md, Limits).
+  # Such pinches are counted per point (summary.json feed_section.pinches), they no longer stop a run.
+  set: ["output.frame_interval=20 ms"]
 
 design:
   kind: central_composite       # alpha = 1: face-centred, every point inside the ranges

@@ -157,9 +157,10 @@ numerics:
   dem:
     time_step_fraction: 0.2
     # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) reach about 30 % of
-    # the radius in the strongest force chains of the outlet zone (seen at 150 rpm); the guard that stops a
-    # run on runaway overlap sits above that. Overlaps this large are beyond the law's small-strain basis.
-    max_overlap_fraction: 0.45
+    # the radius in the strongest force chains of the outlet zone (seen at 150 rpm). Overlaps this large are
+    # beyond the law's small-strain basis: contact-steps beyond pinch_overlap_fraction (default 0.3) are
+    # counted and reported in summary.json (feed_section.pinches); only max_overlap_fraction (default 1, the
+    # centre on the surface) stops a run.
   feed:
     zone_full_solid_fraction: 0.42  # 4 mm spheres in a 5.5 mm channel pack far below the bulk value
 

@@ -14,7 +14,7 @@ target_compile_options(granutherm_contact_conduction PRIVATE -fno-math-errno)  #
 add_library(granutherm_coupling src/dem_from_case.cpp src/thermal_from_case.cpp src/water_bath.cpp
                                 src/measured_balance.cpp src/bed_heat.cpp src/feed_heat.cpp src/feed_heat_checkpoint.cpp
                                 src/heat_bridge.cpp src/feed_heat_answers.cpp src/granule_frames.cpp
-                                src/dem_checkpoint.cpp)
+                                src/dem_checkpoint.cpp src/pinch_report.cpp)
 target_include_directories(granutherm_coupling PUBLIC include)
 target_link_libraries(granutherm_coupling PUBLIC granutherm_contact_conduction granutherm_config granutherm_io granutherm_dem
                       granutherm_thermal granutherm_common

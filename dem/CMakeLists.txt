@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # granutherm_dem: particles, contact laws, neighbor search, walls, integrator, energy ledger (no thermal/IO).
-add_library(granutherm_dem src/material.cpp src/system.cpp src/system_neighbors.cpp src/system_forces.cpp src/system_checkpoint.cpp src/packing.cpp src/rigid_body.cpp
+add_library(granutherm_dem src/material.cpp src/system.cpp src/system_neighbors.cpp src/system_forces.cpp src/system_checkpoint.cpp src/system_guards.cpp src/packing.cpp src/rigid_body.cpp
                           src/clump.cpp)
 target_include_directories(granutherm_dem PUBLIC include PRIVATE src)
 # sqrt without the errno branch (we never read errno); IEEE results unchanged

@@ -174,9 +174,21 @@ std::shared_ptr<Schema> numerics_section() {
   dem->number("neighbor_skin_fraction", open_closed(0.0, 1.0),
               "Verlet skin as a fraction of the smallest sphere diameter")
       .defaults_to("0.1");
+  // what stops a run and what is only recorded (dem/guards.hpp, docs/dem.md "Guards and pinches")
   dem->number("max_overlap_fraction", open_closed(0.0, 1.0),
-              "a contact overlap beyond this fraction of the smaller radius stops the run with a diagnosis")
+              "a contact overlap beyond this fraction of the smaller radius stops the run with a diagnosis "
+              "(at 1 a granule's centre reaches the surface it presses on: the limit of a stable contact)")
+      .defaults_to("1");
+  dem->number("pinch_overlap_fraction", open_closed(0.0, 1.0),
+              "a contact-step with an overlap beyond this fraction of the smaller radius (and below "
+              "max_overlap_fraction) is a pinch: counted and reported (where, with which surface, the energy "
+              "dissipated in it), the run goes on; at or above max_overlap_fraction none is recorded")
       .defaults_to("0.3");
+  dem->number("max_energy_error", open_closed(0.0, 1.0),
+              "energy from no source beyond this fraction of the energy turnover stops the run with a "
+              "diagnosis: the energy ledger's residual, or the total dissipation falling (kinetic energy "
+              "growing by itself, a time step too large)")
+      .defaults_to("0.02");
   auto ms = std::make_shared<Schema>("How multi-sphere templates are built (docs/multisphere.md).");
   ms->number(
         "volume_tolerance", open_closed(0.0, 1.0),

@@ -46,13 +46,19 @@ dem::ContactModel read_contact_model(const config::ResolvedCase& c) {
   return m;
 }
 
+dem::Guards read_guards(const config::ResolvedCase& c) {
+  return {.max_overlap_fraction = c.si("numerics.dem.max_overlap_fraction"),
+          .pinch_overlap_fraction = c.si("numerics.dem.pinch_overlap_fraction"),
+          .max_energy_error = c.si("numerics.dem.max_energy_error")};
+}
+
 dem::SystemConfig read_system_numerics(const config::ResolvedCase& c, const dem::ContactModel& model,
                                        double dt, double d_min) {
   dem::SystemConfig cfg;
   cfg.dt = dt;
   cfg.skin = c.si("numerics.dem.neighbor_skin_fraction") * d_min;
   cfg.model = model;
-  cfg.max_overlap_fraction = c.si("numerics.dem.max_overlap_fraction");
+  cfg.guards = read_guards(c);
   return cfg;
 }
 

@@ -103,6 +103,8 @@ System::System(SystemConfig config, MaterialTable materials) : cfg_(config), mat
     adaptive_threads_ = false;
   for (int k = 0; k < 3; ++k)
     if (!(cfg_.box.hi[k] > cfg_.box.lo[k])) throw std::invalid_argument("SystemConfig.box: need hi > lo");
+  set_guards(cfg_.guards);
+  reset_pinches();
   const int nm = mats_.size();
   pconst_.resize(static_cast<size_t>(nm * nm));
   for (int a = 0; a < nm; ++a)

@@ -40,10 +40,11 @@ using detail::kNoSurface;
 namespace {
 
 constexpr char kMagic[9] = "GTDEMSYS";
-constexpr uint32_t kVersion = 6;  // 2: wall-slot overlaps (ContactSlots); 3: a force field's mass; 4: large
+constexpr uint32_t kVersion = 7;  // 2: wall-slot overlaps (ContactSlots); 3: a force field's mass; 4: large
                                   // overlaps; 5: analytic surface ids renumbered, servo stops, plane masks in
                                   // z; 6: analytic walls and force hooks as extension points (hooks.hpp),
-                                  // external_force per sphere
+                                  // external_force per sphere; 7: pinches (guards.hpp) for the large
+                                  // overlaps, the guards no longer written (not state)
 constexpr int kShiftCodes = 27;
 
 // A forgotten member: these sizes change when a member is added to (or removed from) a class whose state the
@@ -58,11 +59,11 @@ constexpr int kShiftCodes = 27;
 // 2768 + profile_ (a benchmark's clock), contact/particle_balance_ (the threads' shares), block_sums_
 // (scratch of a force pass), wall_budget_, analytic_phase_last_ and group_of_ (the wall pass's query
 // skipping), thread_choice_ and step_threads_ (the threads of a step): none of them is state, none is written
-GT_CKPT_SIZE(System, 3064);
+GT_CKPT_SIZE(System, 3152);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 216);
-GT_CKPT_SIZE(SystemConfig, 128);
+GT_CKPT_SIZE(SystemConfig, 152);
 GT_CKPT_SIZE(Box, 56);
 GT_CKPT_SIZE(ContactModel, 24);
 GT_CKPT_SIZE(Material, 64);
@@ -158,7 +159,6 @@ void System::save_checkpoint(std::ostream& out) const {
   w.pod(cfg_.dt);
   w.pod(static_cast<int64_t>(cfg_.model.normal)), w.pod(static_cast<int64_t>(cfg_.model.tangential));
   w.pod(cfg_.model.kappa), w.pod(static_cast<int64_t>(cfg_.model.rolling));
-  w.pod(cfg_.max_overlap_fraction);
   w.pod(cfg_.skin);
   for (int a = 0; a < nm; ++a) {
     const Material& m = mats_[a];
@@ -214,7 +214,7 @@ void System::save_checkpoint(std::ostream& out) const {
 
   w.tag("ANLY");
   w.pod(analytic_phase_at_rebuild_), w.pod(static_cast<int64_t>(analytic_missed_));
-  w.pod(large_overlap_max_), w.pod(static_cast<int64_t>(large_overlap_steps_));
+  w.vec(pinches_.classes), w.vec(pinches_.axial);
 
   w.tag("HOOK");
   for (const auto& h : hooks_) w.vec(h->state());
@@ -226,7 +226,7 @@ void System::save_checkpoint(std::ostream& out) const {
   w.pod(L.hook_work), w.pod(L.carried_in), w.pod(L.carried_out);
 
   w.tag("MISC");
-  w.pod(potential_offset_), w.pod(static_cast<int64_t>(touching_pairs_)),
+  w.pod(potential_offset_), w.pod(dissipated_peak_), w.pod(static_cast<int64_t>(touching_pairs_)),
       w.pod(static_cast<int64_t>(rebuilds_));
   w.boolean(need_rebuild_), w.boolean(ledger_started_);
   w.pod(time_), w.pod(static_cast<int64_t>(step_));
@@ -273,7 +273,6 @@ void System::restore_checkpoint(std::istream& in) {
   same.i64("config.model.tangential", static_cast<int>(cfg_.model.tangential));
   same.f64("config.model.kappa", cfg_.model.kappa);
   same.i64("config.model.rolling", static_cast<int>(cfg_.model.rolling));
-  same.f64("config.max_overlap_fraction", cfg_.max_overlap_fraction);
   const auto skin = r.pod<double>("config.skin");
   if (!(skin >= 0.0)) r.fail("corrupted data: config.skin");
   if (cfg_.skin != 0.0 && std::memcmp(&skin, &cfg_.skin, sizeof skin) != 0)
@@ -383,8 +382,8 @@ void System::restore_checkpoint(std::istream& in) {
   r.tag("ANLY");
   t.analytic_phase_at_rebuild_ = r.pod<double>("analytic_phase_at_rebuild");
   t.analytic_missed_ = r.pod<int64_t>("analytic_missed");
-  t.large_overlap_max_ = r.pod<double>("large_overlap_max");
-  t.large_overlap_steps_ = r.pod<int64_t>("large_overlap_steps");
+  r.vec(t.pinches_.classes, "pinches.classes", nwu + 1, true);
+  r.vec(t.pinches_.axial, "pinches.axial", Pinches::kBins);
 
   r.tag("HOOK");
   std::vector<std::vector<double>> hook_states(hooks_.size());
@@ -401,6 +400,7 @@ void System::restore_checkpoint(std::istream& in) {
 
   r.tag("MISC");
   t.potential_offset_ = r.pod<double>("potential_offset");
+  t.dissipated_peak_ = r.pod<double>("dissipated_peak");
   t.touching_pairs_ = r.pod<int64_t>("touching_pairs"), t.rebuilds_ = r.pod<int64_t>("rebuilds");
   t.need_rebuild_ = r.boolean("need_rebuild"), t.ledger_started_ = r.boolean("ledger_started");
   t.time_ = r.pod<double>("time"), t.step_ = r.pod<int64_t>("step");

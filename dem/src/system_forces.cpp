@@ -24,9 +24,9 @@ ForcePass System::force_pass_constants() const {
   fp.dt = cfg_.dt;
   fp.half = fp.setup ? 0.0 : 0.5 * cfg_.dt;
   fp.law = {.kappa = cfg_.model.kappa, .hdt = fp.setup ? 0.0 : cfg_.dt, .dt = cfg_.dt};
-  fp.ovl = cfg_.max_overlap_fraction;
-  fp.warn = kLargeOverlapFraction;
-  fp.watch = std::min(fp.warn, cfg_.max_overlap_fraction);
+  fp.ovl = cfg_.guards.max_overlap_fraction;
+  fp.pinch = cfg_.guards.pinch_overlap_fraction;
+  fp.watch = std::min(fp.pinch, fp.ovl);
   fp.g = cfg_.gravity;
   const int nw = num_walls();
   fp.L = {.ncls = 1 + nw, .nwalls = nw, .nhooks = static_cast<int>(hooks_.size())};
@@ -123,9 +123,9 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
     const double r = std::sqrt(r2);
     const Vec3 en = (1.0 / r) * d;
     const double delta = rs - r;
-    if (delta > fp.watch * std::min(R[a], R[b]))
-      ts.watch_overlap(fp, delta, std::min(R[a], R[b]), FailureKind::overlap_pair, static_cast<long long>(s),
-                       a, b);
+    const bool pinched =
+        delta > fp.watch * std::min(R[a], R[b]) &&
+        ts.watch_overlap(fp, delta, std::min(R[a], R[b]), 0, static_cast<long long>(s), a, b);
     st.shear = pshear[s];
     if constexpr (RM == RollingModel::epsd) st.roll = proll[s];
     st.dmax = hysteretic ? pdmax[s] : 0.0;
@@ -153,6 +153,7 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       acc_slip += D.tangential - o.tangential_damping;
       acc_roll += D.rolling;
       pdiss[s] += D.total();
+      if (pinched) ts.A[fp.L.pinch(0)] += D.total();
     }
     puel[s] = o.un + o.ut + o.ur;
     acc_el += puel[s];
@@ -304,8 +305,8 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       continue;
     }
     // 3. touching: the contact law against the wall surface moving at vw
-    if (delta > fp.watch * R[p])
-      ts.watch_overlap(fp, delta, R[p], FailureKind::overlap_wall, static_cast<long long>(s), p, w);
+    const bool pinched =
+        delta > fp.watch * R[p] && ts.watch_overlap(fp, delta, R[p], cls, static_cast<long long>(s), p, -1);
     ContactIn in;
     in.en = en, in.delta = delta;
     in.cri = R[p] - 0.5 * delta, in.crj = 0.0;
@@ -334,6 +335,7 @@ void System::wall_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       A[L.diss(cls, kRolling)] += D.rolling;
       A[L.drive(w)] += Wd;
       wdiss_[s] += D.total();
+      if (pinched) A[L.pinch(cls)] += D.total();
     }
     wuel_[s] = o.un + o.ut + o.ur;
     A[L.elastic()] += wuel_[s];
@@ -544,42 +546,11 @@ void System::compute_forces_t() {
   lap(prof, &StepProfile::finish);
 }
 
-// Failures, large overlaps and missed contacts; the ledger's sums reduced over the blocks in order.
+// Failures, pinches and missed contacts (system_guards.cpp); the ledger's sums reduced over the blocks in
+// order.
 void System::finish_force_pass(const ForcePass& fp, const ForceBlocks& blocks,
                                const std::vector<ThreadSums>& threads, const ForceHookView& hv) {
-  if (!fp.setup)
-    for (const ThreadSums& t : threads) {
-      large_overlap_max_ = std::max(large_overlap_max_, t.large.max_fraction);
-      large_overlap_steps_ += t.large.contact_steps;
-    }
-  // failures: the lowest index of the first kind in pass order, over all threads (as a serial pass)
-  for (int k = 0; k < kFailureKinds; ++k) {
-    Failure f;
-    for (const ThreadSums& t : threads)
-      if (t.failure[k].index < f.index) f = t.failure[k];
-    if (f.kind == FailureKind::none) continue;
-    const std::string dt = std::to_string(cfg_.dt);
-    switch (f.kind) {
-      case FailureKind::none:
-        continue;
-      case FailureKind::overlap_pair:
-        fail("overlap " +
-                 std::to_string(100.0 * f.value / std::min(p_.radius[f.particle], p_.radius[f.other])) +
-                 " % of the radius",
-             f.particle,
-             "granule " + std::to_string(p_.id[f.particle]) + " - granule " + std::to_string(p_.id[f.other]),
-             "time step too large for the contact stiffness or impact speed (dt = " + dt +
-                 " s; reduce it), or granules inserted overlapping");
-      case FailureKind::overlap_wall:
-        fail("overlap " + std::to_string(100.0 * f.value / p_.radius[f.particle]) + " % of the radius",
-             f.particle, "granule " + std::to_string(p_.id[f.particle]) + " - wall " + walls_[f.other].name,
-             "wall moving too fast or servo gain too high, or time step too large (dt = " + dt + " s)");
-      case FailureKind::not_finite:
-        fail("NaN or infinite velocity", f.particle, "",
-             "time step too large (dt = " + dt +
-                 " s; use <= 0.2 x Rayleigh time) or invalid material/contact parameters");
-    }
-  }
+  report_failures(threads);
   for (const ThreadSums& t : threads)
     if (t.missed > 0) analytic_missed_ += t.missed, need_rebuild_ = true;
 
@@ -599,10 +570,12 @@ void System::finish_force_pass(const ForcePass& fp, const ForceBlocks& blocks,
       add(b, b + 1, L.diss(0, 0), L.diss(0, 0) + M);
       add(b, b + 1, L.elastic(), L.elastic() + 1);
       add(b, b + 1, L.touching(), L.touching() + 1);
+      add(b, b + 1, L.pinch(0), L.pinch(1));
     } else if (b < wb) {  // wall blocks: the walls' dissipation and drive work, the elastic energy
       add(b, b + 1, L.diss(1, 0), L.diss(L.ncls, 0));
       add(b, b + 1, L.drive(0), L.drive(nw));
       add(b, b + 1, L.elastic(), L.elastic() + 1);
+      add(b, b + 1, L.pinch(1), L.pinch(L.ncls));
     } else {  // particle blocks: the energies of the kick, the force hooks' sums
       add(b, b + 1, L.kinetic(), L.potential() + 1);
       add(b, b + 1, L.hook(0), L.hook(L.nhooks));
@@ -618,6 +591,7 @@ void System::finish_force_pass(const ForcePass& fp, const ForceBlocks& blocks,
   for (size_t h = 0; h < hooks_.size(); ++h)
     hooks_[h]->finish(hv, sum.data() + L.hook(static_cast<int>(h)), ledger_.hook_work);
   touching_pairs_ = static_cast<long long>(sum[L.touching()]);
+  record_pinches(fp, threads, sum.data() + L.pinch(0));
 }
 
 // Each wall's force and moment from its contacts, summed in slot order (a slot that does not touch holds a
@@ -665,7 +639,7 @@ void System::compute_forces() {
            "time step too large (dt = " + std::to_string(cfg_.dt) + " s) or invalid body mass/inertia");
   }
   if (setup) ledger_.initial_total = ledger_.total();
-  if (!setup) lap(profile_, &StepProfile::bodies);
+  if (!setup) check_energy(), lap(profile_, &StepProfile::bodies);
 }
 
 }  // namespace gt::dem

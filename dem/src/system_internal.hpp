@@ -73,7 +73,8 @@ struct AccLayout {
   int potential() const { return elastic() + 3; }
   int touching() const { return elastic() + 4; }
   int hook(int h) const { return elastic() + 5 + h * ForceHook::kSums; }  // ForceHook::apply's sums
-  int stride() const { return (elastic() + 5 + nhooks * ForceHook::kSums + 7) / 8 * 8 + 8; }
+  int pinch(int cls) const { return hook(nhooks) + cls; }  // dissipated in pinches (guards.hpp)
+  int stride() const { return (pinch(ncls) + 7) / 8 * 8 + 8; }
 };
 
 // A failure a thread saw (checked after the parallel region; never thrown inside it). `index` is the slot
@@ -86,12 +87,6 @@ struct Failure {
   int particle = -1, other = -1;
   double value = 0.0;
   long long index = std::numeric_limits<long long>::max();
-};
-
-// Large overlaps that did not stop the run (System::large_overlaps): per thread, reduced after the pass.
-struct LargeOverlaps {
-  double max_fraction = 0.0;
-  long long contact_steps = 0;
 };
 
 // The work blocks of a force pass (the sizes above): pair blocks, then wall blocks, then particle
@@ -110,7 +105,7 @@ struct ForcePass {
   double half = 0.0;   // kick factor dt/2 (0 in the setup pass)
   StepParams law;      // kappa, history increment time, dt
   double ovl = 0.0;    // overlap / radius that stops the run
-  double warn = 0.0;   // overlap / radius counted as large
+  double pinch = 0.0;  // overlap / radius above which a contact-step is a pinch
   double watch = 0.0;  // below it neither counts nor fails
   Vec3 g;
   AccLayout L;
@@ -121,23 +116,27 @@ struct ForcePass {
 };
 
 // What one thread of a force pass keeps: the ledger sums of the block it is working on (A, set per block),
-// its first failure of each kind, its large overlaps and the analytic-wall contacts it found without a slot.
+// its first failure of each kind, its pinches and the analytic-wall contacts it found without a slot.
 struct ThreadSums {
   double* A = nullptr;
   std::array<Failure, kFailureKinds> failure;
-  LargeOverlaps large;
+  std::vector<PinchEvent> pinches;  // empty (no allocation) in a pass without any
   long long missed = 0;
 
   void fail(FailureKind kind, long long index, int a, int b, double value) {
     Failure& f = failure[static_cast<int>(kind) - 1];
     if (index < f.index) f = {kind, a, b, value, index};
   }
-  // an overlap above the watch level (rare: the branch costs nothing in the common case)
-  void watch_overlap(const ForcePass& fp, double delta, double rmin, FailureKind kind, long long slot, int a,
-                     int b) {
-    if (delta > fp.warn * rmin)
-      large.max_fraction = std::max(large.max_fraction, delta / rmin), ++large.contact_steps;
-    if (delta > fp.ovl * rmin) fail(kind, slot, a, b, delta);
+  // an overlap above the watch level (rare: the branch costs nothing in the common case); class cls
+  // (0 pairs, 1 + w wall w), b the partner (-1 for a wall). Returns whether it is a pinch (its dissipation
+  // then goes to the block's pinch sum of the class).
+  bool watch_overlap(const ForcePass& fp, double delta, double rmin, int cls, long long slot, int a, int b) {
+    if (delta > fp.ovl * rmin)
+      fail(cls == 0 ? FailureKind::overlap_pair : FailureKind::overlap_wall, slot, a, cls == 0 ? b : cls - 1,
+           delta);
+    if (!(delta > fp.pinch * rmin) || fp.setup) return false;
+    pinches.push_back({.cls = cls, .slot = slot, .a = a, .b = b, .fraction = delta / rmin});
+    return true;
   }
 };
 

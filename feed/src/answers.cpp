@@ -13,6 +13,7 @@
 #include "granutherm/blockflow/blockflow.hpp"
 #include "granutherm/coupling/feed_heat.hpp"
 #include "granutherm/coupling/feed_heat_answers.hpp"
+#include "granutherm/coupling/pinch_report.hpp"
 #include "granutherm/coupling/power_split.hpp"
 #include "granutherm/io/atomic_file.hpp"
 
@@ -277,14 +278,8 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   feed["dem_particle_steps"] = st.particle_steps;
   feed["dem_particle_steps_per_s"] = loop_wall_s > 0.0 ? st.particle_steps / loop_wall_s : 0.0;
   feed["screw_missed_contacts"] = static_cast<std::int64_t>(sys.analytic_missed_contacts());
-  {  // overlaps that did not stop the run but lie beyond the contact law's small-strain basis (whole run)
-    const dem::System::OverlapStats lo = sys.large_overlaps();
-    io::Json j = io::Json::object();
-    j["above_fraction_of_radius"] = dem::System::kLargeOverlapFraction;
-    j["contact_steps"] = static_cast<std::int64_t>(lo.contact_steps);
-    j["max_fraction_of_radius"] = lo.max_fraction;
-    feed["large_overlaps"] = j;
-  }
+  // overlaps that did not stop the run but lie beyond the contact law's small-strain basis (whole run)
+  feed["pinches"] = pinches_json(sys);
   feed["residence_time"] = residence_time(st.departed);
   feed["segments"] = segments_json(setup.segments, st, window, ns, setup.plate_wall >= 0);
   s["feed_section"] = feed;

@@ -5,15 +5,18 @@
 #include "granutherm/feed/checkpoint.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <istream>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -127,11 +130,20 @@ FeedState read_state(std::istream& in) {
   return s;
 }
 
-// The case's keys that a restart may change: the run's end, how often checkpoints are written, how often
-// progress lines are printed. Every other key must be the same as in the checkpoint.
+// The case's keys that a restart may change, because they change no state: the run's end, how often
+// checkpoints, frames, time-series rows and progress lines are written, and the guards (what stops the run,
+// what counts as a pinch: dem/guards.hpp). Every other key must be the same as in the checkpoint.
+constexpr std::array<std::string_view, 8> kRestartMayChange = {"feed_run.duration",
+                                                               "numerics.checkpoint_interval",
+                                                               "output.thermo_interval",
+                                                               "output.frame_interval",
+                                                               "output.timeseries_interval",
+                                                               "numerics.dem.max_overlap_fraction",
+                                                               "numerics.dem.pinch_overlap_fraction",
+                                                               "numerics.dem.max_energy_error"};
+
 bool restart_may_change(const std::string& path) {
-  return path == "feed_run.duration" || path == "numerics.checkpoint_interval" ||
-         path == "output.thermo_interval";
+  return std::find(kRestartMayChange.begin(), kRestartMayChange.end(), path) != kRestartMayChange.end();
 }
 
 struct KeyValue {
@@ -193,8 +205,8 @@ void check_same_case(const config::ResolvedCase& c, const std::vector<KeyValue>&
                      const std::filesystem::path& path) {
   const std::vector<KeyValue> here = case_fingerprint(c);
   const std::string rule = "the same case as the run of the checkpoint " + path.string() +
-                           " (a restart may change only feed_run.duration, numerics.checkpoint_interval and "
-                           "output.thermo_interval)";
+                           " (a restart may change only " +
+                           fmt::format("{}", fmt::join(kRestartMayChange, ", ")) + ")";
   size_t a = 0, b = 0;
   while (a < saved.size() || b < here.size()) {
     if (b == here.size() || (a < saved.size() && saved[a].path < here[b].path))

@@ -133,15 +133,33 @@ std::vector<double> ledger_terms(const System& s) {
   return v;
 }
 
-// The trajectory and every ledger term have the same bits for 1, 2 and 3 threads (the ledger's sums are
-// taken per work block of fixed size, whichever thread does it), and for two runs with the same count.
+// The pinches (guards.hpp), every term in a fixed order: per class the count, the largest, its step,
+// granule and partner and the energy; then the axial bins.
+std::vector<double> pinch_terms(const System& s) {
+  std::vector<double> v;
+  for (const PinchClass& c : s.pinches().classes)
+    v.insert(v.end(), {static_cast<double>(c.contact_steps), c.max_fraction, static_cast<double>(c.step),
+                       static_cast<double>(c.granule), static_cast<double>(c.partner), c.dissipated});
+  for (long long n : s.pinches().axial) v.push_back(static_cast<double>(n));
+  return v;
+}
+
+// The trajectory, every ledger term and every pinch term (the level set low, so that thousands of
+// contact-steps count) have the same bits for 1, 2 and 3 threads (the sums are taken per work block of
+// fixed size, whichever thread does it; the pinches are recorded in slot order), and for two runs with the
+// same count.
 TEST(Determinism, RepeatedRunsAndThreadCountsAgreeBitwise) {
   const int saved = omp_get_max_threads();
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System s = b1_system();
+    s.set_guards({.max_overlap_fraction = 1.0, .pinch_overlap_fraction = 0.004});
     s.run(100);
-    return std::make_pair(snapshot(s), ledger_terms(s));
+    std::vector<double> terms = ledger_terms(s), pinch = pinch_terms(s);
+    EXPECT_GT(s.pinches().contact_steps(), 1000);
+    EXPECT_GT(s.pinches().dissipated(), 0.0);
+    terms.insert(terms.end(), pinch.begin(), pinch.end());
+    return std::make_pair(snapshot(s), terms);
   };
   const auto a = run(1), b = run(1), c = run(2), d = run(3);
   omp_set_num_threads(saved);
@@ -151,7 +169,7 @@ TEST(Determinism, RepeatedRunsAndThreadCountsAgreeBitwise) {
   ASSERT_EQ(a.second.size(), c.second.size());
   ASSERT_GT(a.second.size(), 10u);
   for (size_t k = 0; k < a.second.size(); ++k) {
-    EXPECT_EQ(std::memcmp(&a.second[k], &b.second[k], sizeof(double)), 0) << "ledger term " << k;
+    EXPECT_EQ(std::memcmp(&a.second[k], &b.second[k], sizeof(double)), 0) << "ledger or pinch term " << k;
     EXPECT_EQ(std::memcmp(&a.second[k], &c.second[k], sizeof(double)), 0)
         << "ledger term " << k << ", 2 threads";
     EXPECT_EQ(std::memcmp(&a.second[k], &d.second[k], sizeof(double)), 0)
@@ -307,10 +325,13 @@ TEST(ContactView, SlotsAgreeWithRecords) {
 }
 
 TEST(Failure, OverlapAndEscapeAreDiagnosed) {
-  {
-    System s(open_config(1e-6), two_materials(0.65, 0.5, 0.01));
+  // beyond the default limit (the centre on the other's surface), and beyond a limit set lower
+  for (const auto& [distance, limit] : {std::pair{0.2e-3, 1.0}, std::pair{1e-3, 0.3}}) {
+    SystemConfig c = open_config(1e-6);
+    c.guards.max_overlap_fraction = limit;
+    System s(c, two_materials(0.65, 0.5, 0.01));
     s.add_particle(5, 0, 1e-3, {0, 0, 0});
-    s.add_particle(9, 0, 1e-3, {1e-3, 0, 0});  // 50 % overlap
+    s.add_particle(9, 0, 1e-3, {distance, 0, 0});  // 180 %, 100 % overlap
     try {
       s.step();
       FAIL() << "no error";
@@ -372,29 +393,91 @@ TEST(Particles, RemoveAndAddKeepHistoryOfOthers) {
   EXPECT_NEAR(-dot(s.wall_force(1), s.wall(1).normal) / 7056.0, 1.0, 0.1);
 }
 
-// Overlaps beyond 30 % of the radius that stay below the guard are counted, not hidden: two spheres
-// pressed 35 % into each other, one wall contact at 40 %.
-TEST(LargeOverlaps, AreCountedBelowTheGuard) {
+// Overlaps beyond the pinch level (30 % of the radius) that stay below the limit are recorded, not hidden:
+// two spheres pressed 35 % into each other, one wall contact at 40 %; by class, with the largest, its
+// granule and where, and the energy dissipated in them.
+TEST(Pinches, AreRecordedBelowTheLimitByClassWithTheLargest) {
   auto mats = gt::dem::testing::two_materials(0.5, 0.0, 0.0);
   gt::dem::SystemConfig cfg = gt::dem::testing::open_config(1e-7, {-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});
-  cfg.max_overlap_fraction = 0.5;
+  cfg.guards.max_overlap_fraction = 0.5;
   gt::dem::System sys(cfg, mats);
   const double r = 0.002;
   sys.add_particle(0, 0, r, {0, 0, 0});
   sys.add_particle(1, 0, r, {2 * r - 0.35 * r, 0, 0});
-  sys.add_wall(gt::dem::Wall::plane({0, 0.004, 0}, {0, -1, 0}, 1, "lid"));
+  const int lid = sys.add_wall(gt::dem::Wall::plane({0, 0.004, 0}, {0, -1, 0}, 1, "lid"));
   sys.add_particle(2, 0, r, {0, 0.004 - r + 0.4 * r, 0.005});
-  EXPECT_EQ(sys.large_overlaps().contact_steps, 0);
+  EXPECT_EQ(sys.pinches().contact_steps(), 0);
   sys.step();
-  const auto lo = sys.large_overlaps();
-  EXPECT_EQ(lo.contact_steps, 2);
-  EXPECT_NEAR(lo.max_fraction, 0.4, 1e-3);
-  // and a run past the guard still stops, also with a guard below the counting threshold
-  cfg.max_overlap_fraction = 0.2;
+  const gt::dem::Pinches& p = sys.pinches();
+  EXPECT_EQ(p.contact_steps(), 2);
+  EXPECT_NEAR(p.max_fraction(), 0.4, 1e-3);
+  ASSERT_EQ(p.classes.size(), 2u);
+  EXPECT_EQ(p.classes[0].contact_steps, 1);
+  EXPECT_NEAR(p.classes[0].max_fraction, 0.35, 1e-3);
+  EXPECT_EQ(p.classes[0].granule, 0);
+  EXPECT_EQ(p.classes[0].partner, 1);
+  EXPECT_EQ(p.largest_class(), 1 + lid);
+  EXPECT_EQ(p.classes[1].granule, 2);
+  EXPECT_EQ(p.classes[1].partner, -1);
+  EXPECT_EQ(p.classes[1].step, 1);
+  EXPECT_NEAR(p.classes[1].position.z, 0.005, 1e-6);
+  // the pinch's z bin holds both (the box's z range in 40 bins: z = 0 and 0.005 m)
+  EXPECT_EQ(p.axial[static_cast<size_t>(p.bin(0.0))], 1);
+  EXPECT_EQ(p.axial[static_cast<size_t>(p.bin(0.005))], 1);
+  // both contacts push apart with damping (e = 0.5): the pinches dissipate, and no more than the ledger has
+  EXPECT_GT(p.classes[0].dissipated, 0.0);
+  EXPECT_GT(p.classes[1].dissipated, 0.0);
+  EXPECT_LE(p.classes[0].dissipated, sys.ledger().class_dissipated(0) * (1 + 1e-12));
+  EXPECT_LE(p.classes[1].dissipated, sys.ledger().class_dissipated(1 + lid) * (1 + 1e-12));
+  // and a run past the limit still stops, also with a limit below the pinch level
+  cfg.guards.max_overlap_fraction = 0.2;
+  cfg.guards.pinch_overlap_fraction = 0.1;
   gt::dem::System stop(cfg, mats);
   stop.add_particle(0, 0, r, {0, 0, 0});
   stop.add_particle(1, 0, r, {2 * r - 0.25 * r, 0, 0});
   EXPECT_THROW(stop.step(), gt::SimulationError);
+}
+
+// The guards are checked: a limit or pinch level beyond 1, no energy tolerance.
+TEST(Pinches, GuardsOutsideTheirRangesAreRefused) {
+  auto mats = gt::dem::testing::two_materials(0.5, 0.0, 0.0);
+  gt::dem::SystemConfig cfg = gt::dem::testing::open_config(1e-7, {-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});
+  gt::dem::System sys(cfg, mats);
+  EXPECT_THROW(sys.set_guards({.max_overlap_fraction = 1.5}), std::invalid_argument);
+  EXPECT_THROW(sys.set_guards({.pinch_overlap_fraction = 0.0}), std::invalid_argument);
+  EXPECT_THROW(sys.set_guards({.max_energy_error = 0.0}), std::invalid_argument);
+  sys.set_guards({.max_overlap_fraction = 0.6, .pinch_overlap_fraction = 0.6, .max_energy_error = 1e-6});
+  EXPECT_EQ(sys.guards().pinch_overlap_fraction, 0.6);
+}
+
+// Energy from no source stops the run: two spheres meet head on (4 m/s, Hertz contact time about 28 us).
+// With a time step of a third of the contact time velocity Verlet's energy error is several per cent of
+// the energy: the run stops with that diagnosis at the first contact step, long before any overlap limit
+// or NaN. At 0.2 Rayleigh times (2 us, the case-file default) the same collision runs through; so does the
+// coarse one with the guard relaxed to its bound.
+TEST(EnergyGuard, StopsWhenTheIntegratorMakesEnergy) {
+  auto mats = gt::dem::testing::two_materials(1.0, 0.0, 0.0);
+  const double r = 0.002;
+  auto collide = [&](double dt, double tolerance) {
+    gt::dem::SystemConfig cfg = gt::dem::testing::open_config(dt, {-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});
+    cfg.gravity = {};
+    cfg.guards.max_energy_error = tolerance;
+    gt::dem::System sys(cfg, mats);
+    sys.add_particle(0, 0, r, {-r - 1e-5, 0, 0}, {2.0, 0, 0});
+    sys.add_particle(1, 0, r, {r + 1e-5, 0, 0}, {-2.0, 0, 0});
+    for (double t = 0; t < 2e-4; t += dt) sys.step();
+    return sys.ledger().kinetic;
+  };
+  try {
+    collide(1e-5, 0.02);
+    ADD_FAILURE() << "no stop";
+  } catch (const gt::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("energy from no source"), std::string::npos) << e.what();
+    EXPECT_EQ(e.diagnosis().step, 1);
+  }
+  const double ke0 = 2 * 0.5 * (1150.0 * 4.0 / 3.0 * 3.141592653589793 * r * r * r) * 4.0;
+  EXPECT_NEAR(collide(2e-6, 0.02), ke0, 3e-3 * ke0);  // elastic: the energy comes back
+  EXPECT_NO_THROW(collide(1e-5, 1.0));
 }
 
 TEST(ServoWall, StopsAtItsSeatAndItsTravelLimitExactly) {

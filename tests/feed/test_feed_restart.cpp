@@ -6,7 +6,9 @@
 // answers too; a checkpoint of another case is refused (exit 2) naming the key that differs; a run with
 // multi-sphere pellets continues bit for bit too, and so does a run with heat (the thermal network, the
 // integrator's energy account, the thermocouples and the pending heat are in the checkpoint); a checkpoint of
-// an older format version is refused naming both versions.
+// an older format version is refused naming both versions; SIGKILL at a random moment leaves a run.h5 that
+// opens and a checkpoint whose continuation gives the straight run's answers; the guards and the output
+// intervals may change at a restart.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,12 +16,16 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "granutherm/io/h5.hpp"
 #include "granutherm/io/json.hpp"
 #include "support/run_binary.hpp"
 
@@ -217,6 +223,89 @@ TEST(FeedRestart, SigtermWritesACheckpointAndItsContinuationMatches) {
   ASSERT_EQ(r.code, 0) << r.output;
   expect_same_answers(straight, out, false);
   fs::remove_all(straight), fs::remove_all(out);
+}
+
+// SIGKILL at a random moment of a run with heat (nothing is flushed, no checkpoint is written on the way
+// out): run.h5 still opens with its complete frames, and --restart from the last periodic checkpoint (every
+// 10 ms of the 160) gives the uninterrupted run's answers, temperatures and outlet log bit for bit. The
+// moment is drawn from the clock (printed; GT_KILL_SEED repeats it).
+TEST(FeedRestart, SigkillAtARandomStepLeavesARunThatRestartsBitIdentically) {
+  const std::string heat = std::string(GT_SOURCE_DIR) + "/tests/data/cases/tiny_screw_heat.yaml";
+  const std::string every = " --set 'numerics.checkpoint_interval=10 ms'";
+  const fs::path straight = scratch("kill_straight"), out = scratch("kill");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(straight, kFull + every, heat).code, 0);
+  const double straight_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const char* given = std::getenv("GT_KILL_SEED");
+  const unsigned seed =
+      given ? static_cast<unsigned>(std::stoul(given))
+            : static_cast<unsigned>(std::chrono::system_clock::now().time_since_epoch().count());
+  std::mt19937 rng(seed);
+  std::cout << "kill seed " << seed << " (rerun with GT_KILL_SEED=" << seed << ")\n";
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string o = out.string();
+    execl(kBin.c_str(), kBin.c_str(), "run", heat.c_str(), "-o", o.c_str(), "-j", "1", "-q", "--set",
+          "feed_run.measure_after=60 ms", "--set", "output.frame_interval=10 ms", "--set",
+          "feed_run.duration=160 ms", "--set", "numerics.checkpoint_interval=10 ms",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // after the first periodic checkpoint, somewhere in the rest of the run (a straight run's length)
+  for (int i = 0; i < 3000 && !fs::exists(out / "checkpoint.bin"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const int delay = std::uniform_int_distribution<int>(0, static_cast<int>(0.8 * straight_ms))(rng);
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::cout << "killed " << delay << " ms after the first checkpoint\n";
+  if (WIFEXITED(status)) GTEST_SKIP() << "the run ended before the kill (delay " << delay << " ms)";
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  ASSERT_FALSE(fs::exists(out / "summary.json"));
+  {  // run.h5 opens and lists its complete frames
+    gt::io::h5::File f((out / "run.h5").string(), gt::io::h5::File::Mode::kReadOnly);
+    EXPECT_GE(f.root().open_group("frames").read_int_attribute("frame_count"), 1);
+  }
+  const gt::test::Result r =
+      run(out, kFull + every + " --restart " + (out / "checkpoint.bin").string(), heat);
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_answers(straight, out, false);
+  for (const char* f : {"channel_temperature.csv", "barrel_temperature.csv", "bridge_history.csv"})
+    EXPECT_EQ(text_of(straight / f), text_of(out / f)) << f;
+  fs::remove_all(straight), fs::remove_all(out);
+}
+
+// What changes no state may change at a restart: the guards (what stops a run, what is a pinch), the
+// output intervals. The answers are the same as the straight run's, bit for bit, but for the pinch block,
+// which now counts from the new level.
+TEST(FeedRestart, GuardsAndOutputIntervalsMayChangeAtARestart) {
+  const fs::path straight = scratch("guard_straight"), part = scratch("guard_part");
+  ASSERT_EQ(run(straight, kFull).code, 0);
+  ASSERT_EQ(run(part, kPart).code, 0);
+  const std::string changed =
+      " --set numerics.dem.max_overlap_fraction=0.9 --set numerics.dem.pinch_overlap_fraction=0.25 --set "
+      "numerics.dem.max_energy_error=0.05 --set 'output.timeseries_interval=2 ms' --set "
+      "'output.frame_interval=5 "
+      "ms' --set 'output.thermo_interval=0.5 s'";
+  const gt::test::Result r = run(part, kFull + changed + " --restart " + (part / "checkpoint.bin").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  gt::io::Json s = gt::io::read_json_file(part / "summary.json");
+  EXPECT_EQ(s.at("feed_section").at("pinches").at("above_fraction_of_radius").as_double(), 0.25);
+  EXPECT_EQ(s.at("feed_section").at("pinches").at("stop_fraction_of_radius").as_double(), 0.9);
+  const gt::io::Json a = gt::io::read_json_file(straight / "summary.json");
+  for (const char* k : {"throughput_kg_per_h", "torque_Nm", "drive_power_W"})
+    EXPECT_EQ(a.at(k).as_double(), s.at(k).as_double()) << k;
+  EXPECT_EQ(text_of(straight / "outlet_granules.csv"), text_of(part / "outlet_granules.csv"));
+  // a key that changes the state is still refused, naming the rule
+  const gt::test::Result no = run(
+      part, kFull + " --set 'outlet.back_pressure=0.02 bar' --restart " + (part / "checkpoint.bin").string());
+  EXPECT_EQ(no.code, 2) << no.output;
+  EXPECT_NE(no.output.find("numerics.dem.pinch_overlap_fraction"), std::string::npos) << no.output;
+  fs::remove_all(straight), fs::remove_all(part);
 }
 
 TEST(FeedRestart, CheckpointOfAnotherCaseIsRefusedNamingTheKey) {

@@ -28,8 +28,12 @@ DemMaterials read_dem_materials(const config::ResolvedCase& c);
 /// contact.* -> the contact model.
 dem::ContactModel read_contact_model(const config::ResolvedCase& c);
 
+/// numerics.dem.{max_overlap_fraction, pinch_overlap_fraction, max_energy_error} -> what stops a run
+/// and what is a pinch (dem/guards.hpp). A restart may change them.
+dem::Guards read_guards(const config::ResolvedCase& c);
+
 /// numerics.dem.* -> the System's numerics: the time step `dt`, the neighbor skin (a fraction of `d_min`,
-/// the smallest sphere diameter), the contact model, the overlap limit. The scenario adds box and gravity.
+/// the smallest sphere diameter), the contact model, the guards. The scenario adds box and gravity.
 dem::SystemConfig read_system_numerics(const config::ResolvedCase& c, const dem::ContactModel& model,
                                        double dt, double d_min);
 

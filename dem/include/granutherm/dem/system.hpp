@@ -35,6 +35,7 @@
 
 #include "granutherm/dem/block_balance.hpp"
 #include "granutherm/dem/checkpoint_error.hpp"
+#include "granutherm/dem/guards.hpp"
 #include "granutherm/dem/hooks.hpp"
 #include "granutherm/dem/material.hpp"
 #include "granutherm/dem/rigid_body.hpp"
@@ -104,7 +105,8 @@ struct SystemConfig {
   double dt = 0.0;            ///< [s]; use compute_time_step()
   double skin = 0.0;          ///< Verlet skin [m]; 0 -> 0.1 * smallest diameter at first build
   ContactModel model;
-  double max_overlap_fraction = 0.2;  ///< overlap / radius above which the run fails
+  Guards guards;       ///< what stops the run, what is a pinch (guards.hpp); not state
+  int pinch_axis = 2;  ///< pinches are binned along this axis of the box (0 x, 1 y, 2 z)
 };
 
 /// The constants of one material pair's contact law (contact_laws.hpp), built by the System from the
@@ -246,14 +248,13 @@ class System {
   int num_force_hooks() const { return static_cast<int>(hooks_.size()); }
   const ForceHook& force_hook(int h) const { return *hooks_.at(static_cast<size_t>(h)); }
   ForceHook& force_hook(int h) { return *hooks_.at(static_cast<size_t>(h)); }
-  /// Overlaps beyond kLargeOverlapFraction of the smaller radius that did not stop the run (they stop it
-  /// beyond max_overlap_fraction): the largest fraction seen and the number of contact-steps above it.
-  static constexpr double kLargeOverlapFraction = 0.3;
-  struct OverlapStats {
-    double max_fraction = 0.0;
-    long long contact_steps = 0;
-  };
-  OverlapStats large_overlaps() const { return {large_overlap_max_, large_overlap_steps_}; }
+  /// Overlaps above guards.pinch_overlap_fraction that did not stop the run (guards.hpp), since the first
+  /// step; in the checkpoint.
+  const Pinches& pinches() const { return pinches_; }
+  /// What stops the run and what is a pinch; may change between steps and after restore_checkpoint (the
+  /// checkpoint keeps no guards). Throws std::invalid_argument outside the ranges in guards.hpp.
+  void set_guards(const Guards& g);
+  const Guards& guards() const { return cfg_.guards; }
   /// Adds a sphere (mass from the material density). Returns its current index. Ids must be >= 0, unique.
   int add_particle(long long id, int material, double radius, Vec3 x, Vec3 v = {}, Vec3 omega = {});
   /// Adds a rigid multi-sphere body (rigid_body.hpp); its spheres get ids first_id .. first_id + n - 1.
@@ -378,6 +379,12 @@ class System {
   void kick(const detail::ForcePass& fp, int p0, int p1, detail::ThreadSums& ts);
   void finish_force_pass(const detail::ForcePass& fp, const detail::ForceBlocks& blocks,
                          const std::vector<detail::ThreadSums>& threads, const ForceHookView& hooks);
+  // system_guards.cpp: what stops the run (a diagnosis) and what is recorded (pinches)
+  void report_failures(const std::vector<detail::ThreadSums>& threads) const;
+  void record_pinches(const detail::ForcePass& fp, const std::vector<detail::ThreadSums>& threads,
+                      const double* dissipated);
+  void check_energy();
+  void reset_pinches();
   Vec3 shift_vector(uint8_t code) const { return shifts_[code]; }
   [[noreturn]] void fail(const std::string& cause, int particle, const std::string& contact,
                          const std::string& hint) const;
@@ -420,8 +427,7 @@ class System {
   std::array<int, AnalyticWalls::kMaxSurfaces> analytic_wall_of_surface_{};
   double analytic_phase_at_rebuild_ = 0.0;
   long long analytic_missed_ = 0;
-  double large_overlap_max_ = 0.0;  // see large_overlaps()
-  long long large_overlap_steps_ = 0;
+  Pinches pinches_;
 
   std::vector<std::shared_ptr<ForceHook>> hooks_;
 
@@ -429,6 +435,7 @@ class System {
   std::vector<Vec3> wall_force_, wall_moment_;  // moment about the world origin
   double potential_offset_ = 0.0;
   long long touching_pairs_ = 0;
+  double dissipated_peak_ = 0.0;  // the highest total dissipation so far (check_energy)
   long long rebuilds_ = 0;
   bool need_rebuild_ = true;
   bool ledger_started_ = false;
