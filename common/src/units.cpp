@@ -268,17 +268,10 @@ struct Parsed {
 };
 
 Parsed parse_parts(std::string_view text) {
-  const std::string s = trim(text);
-  if (s.empty()) throw UnitError("empty value; expected '<number> <unit>'");
-  // The number: strtod accepts forms like 1e-3, .5, -2; reject inf/nan spelled out.
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  const double number = std::strtod(begin, &end);
-  if (end == begin) throw UnitError("expected a number first, as in '3 mm'");
-  if (!std::isfinite(number)) throw UnitError("the number is not finite");
+  Written w = split_written(text);
   Parsed p;
-  p.number = number;
-  p.unit = trim(std::string_view(s).substr(static_cast<size_t>(end - begin)));
+  p.number = w.number;
+  p.unit = std::move(w.unit);
   if (!p.unit.empty()) p.info = UnitSystem::instance().lookup(p.unit);
   return p;
 }
@@ -326,6 +319,18 @@ Dimension operator*(Dimension a, Dimension b) {
 Dimension operator/(Dimension a, Dimension b) {
   for (size_t i = 0; i < a.exp.size(); ++i) a.exp[i] -= b.exp[i];
   return a;
+}
+
+Written split_written(std::string_view text) {
+  const std::string s = trim(text);
+  if (s.empty()) throw UnitError("empty value; expected '<number> <unit>'");
+  // The number: strtod accepts forms like 1e-3, .5, -2; reject inf/nan spelled out.
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  const double number = std::strtod(begin, &end);
+  if (end == begin) throw UnitError("expected a number first, as in '3 mm'");
+  if (!std::isfinite(number)) throw UnitError("the number is not finite");
+  return Written{number, trim(std::string_view(s).substr(static_cast<size_t>(end - begin)))};
 }
 
 Quantity parse(std::string_view text) {

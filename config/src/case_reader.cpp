@@ -124,15 +124,6 @@ std::string kind_hint(const Key& k) {
   return "";
 }
 
-double display_scale(const Key& k) {
-  if (k.display_unit.empty() || k.absolute_temperature) return 1.0;
-  try {
-    return units::parse("1 " + k.display_unit).value_si;
-  } catch (const units::UnitError&) {
-    return 1.0;
-  }
-}
-
 }  // namespace
 
 class CaseReader {
@@ -295,13 +286,9 @@ class CaseReader {
           std::string(e.what()) + (key.display_unit.empty() ? "" : " (e.g. '1 " + key.display_unit + "')"),
           text);
     }
-    if (!key.range.contains(v)) {
-      std::string allowed = key.absolute_temperature
-                                ? key.range.describe(1.0, "K")
-                                : key.range.describe(display_scale(key), key.display_unit);
-      fail_node(n, p, "out of range; allowed: " + allowed, text);
-    }
-    return v;
+    const std::optional<double> inside = accept_in_range(key, text, v);
+    if (!inside) fail_node(n, p, "out of range; allowed: " + describe_range(key), text);
+    return *inside;
   }
 
   void leaf(const YAML::Node& n, const Key& key, const std::string& p, bool is_default) {
@@ -323,7 +310,7 @@ class CaseReader {
         if (ec != std::errc() || ptr != e.text.data() + e.text.size())
           fail_node(n, p, "expected " + kind_hint(key), e.text);
         if (!key.range.contains(static_cast<double>(v)))
-          fail_node(n, p, "out of range; allowed: " + key.range.describe(1.0, ""), e.text);
+          fail_node(n, p, "out of range; allowed: " + describe_range(key), e.text);
         e.si = static_cast<double>(v);
         break;
       }

@@ -317,9 +317,10 @@ void require_yield_strengths(const ResolvedCase& c, const std::vector<std::strin
   if (!c.has("contact.normal_law") || c.text("contact.normal_law") != "hysteretic") return;
   for (const auto& m : touching)
     if (!c.has("materials." + m + ".yield_strength"))
-      c.fail("materials." + m, "the hysteretic contact law needs yield_strength for material '" + m +
-                                   "' (K1 = 5 R* min(Y1, Y2)); give it with its source, or choose "
-                                   "contact.normal_law: hertz_mindlin");
+      c.fail("materials." + m + ".yield_strength",
+             "the hysteretic contact law needs yield_strength for material '" + m +
+                 "' (K1 = 5 R* min(Y1, Y2)); give it with its source, or choose "
+                 "contact.normal_law: hertz_mindlin");
 }
 
 const Schema& case_schema() {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ std::shared_ptr<Schema> barrel_section() {
             "barrel material (under `materials`); its pair with the granules sets the barrel friction");
   s->quantity("hopper_opening_length", u::kLength, positive(), "mm",
               "axial length of the opening (seed: 90 mm)");
-  s->quantity("hopper_opening_angle", u::kAngle, open_closed(0.0, 3.14159265358979), "deg",
+  s->quantity("hopper_opening_angle", u::kAngle, open_closed(0.0, std::numbers::pi), "deg",
               "full opening angle of the window, centred at the top");
   s->quantity("length_after_hopper", u::kLength, positive(), "mm",
               "screw length after the opening (seed: 6 D)");
@@ -218,6 +219,13 @@ double smallest_sphere_fraction(const ResolvedCase& c) {
   if (r.empty()) return 1.0;
   return *std::min_element(r.begin(), r.end()) / (0.5 * d);
 }
+// Every wall material a feed run's granules touch: screw, barrel, end plate, hopper, outlet plate.
+std::vector<std::string> wall_materials(const ResolvedCase& c) {
+  std::vector<std::string> m{c.text("screw.material"), c.text("barrel.material")};
+  for (const char* key : {"barrel.end_plate_material", "hopper.material", "outlet.plate.material"})
+    if (c.has(key)) m.push_back(c.text(key));
+  return m;
+}
 }  // namespace
 
 void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
@@ -252,7 +260,7 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
              fmt::format("must be before the end of the run ({:g} s)", c.si("feed_run.duration")));
     if (c.has_section("shear_bed")) c.fail("feed_run", "a case is either a shear bed or a feed section");
   }
-  require_yield_strengths(c, {c.text("screw.material"), c.text("barrel.material")});
+  require_yield_strengths(c, wall_materials(c));
   const double D = c.si("screw.diameter"), h = c.si("screw.channel_depth");
   if (!(2.0 * h < D))
     c.fail("screw.channel_depth", fmt::format("must be less than D/2 = {:g} mm", 0.5e3 * D));
@@ -269,7 +277,7 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
   if (c.has_section("barrel.grooves")) {
     if (c.text("barrel.grooves.kind") == "helical" && !c.has("barrel.grooves.lead"))
       c.fail("barrel.grooves", "helical grooves need `lead`");
-    const double gap = 3.14159265358979 * (D + 2 * c.si("screw.flight_clearance")) /
+    const double gap = std::numbers::pi * (D + 2 * c.si("screw.flight_clearance")) /
                        static_cast<double>(c.integer("barrel.grooves.count"));
     if (!(c.si("barrel.grooves.width") < gap))
       c.fail("barrel.grooves.width",

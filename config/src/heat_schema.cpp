@@ -193,6 +193,15 @@ void check_heat(const ResolvedCase& c, const std::string& /*section*/) {
   for (const std::string& key : touching)
     if (c.has(key) && !c.has_section("materials." + c.text(key) + ".thermal"))
       c.fail("materials." + c.text(key), "heat needs this material's `thermal` section");
+  // Contact conduction sizes every contact by its plastic radius a = sqrt(F_n/(3 pi Y)), whatever the
+  // normal law (coupling/src/bed_heat.cpp, feed_heat.cpp): Hertz-Mindlin needs Y here, and only here.
+  for (const std::string& key : touching)
+    if (c.has(key) && !c.has("materials." + c.text(key) + ".yield_strength"))
+      c.fail("materials." + c.text(key) + ".yield_strength",
+             fmt::format("heat needs yield_strength for material '{}': contact conduction uses the plastic "
+                         "contact radius a = sqrt(F_n/(3 pi Y)) with Y the smaller of the pair's "
+                         "(docs/physics/heat.md#contact-conduction); give it with its source",
+                         c.text(key)));
 }
 
 }  // namespace gt::config

@@ -2,6 +2,8 @@
 #include "granutherm/config/schema.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -15,16 +17,77 @@ bool Range::contains(double v) const {
   return true;
 }
 
+namespace {
+// Within kConversionUlps of a finite bound (0 has no rounding to forgive).
+bool meets(double v, double bound) {
+  if (!std::isfinite(bound) || bound == 0.0) return v == bound;
+  const double ulp =
+      std::nextafter(std::abs(bound), std::numeric_limits<double>::infinity()) - std::abs(bound);
+  return std::abs(v - bound) <= Range::kConversionUlps * ulp;
+}
+}  // namespace
+
+bool Range::contains_converted(double v) const {
+  if (std::isnan(v)) return false;
+  if (meets(v, min)) return !min_open;
+  if (meets(v, max)) return !max_open;
+  return contains(v);
+}
+
+double Range::documented(double bound_si, double display_scale) {
+  if (!std::isfinite(bound_si) || display_scale == 1.0) return bound_si;
+  return std::strtod(fmt::format("{:.15g}", bound_si / display_scale).c_str(), nullptr);
+}
+
+bool Range::contains_documented(double number, double display_scale) const {
+  return Range{documented(min, display_scale), documented(max, display_scale), min_open, max_open}.contains(
+      number);
+}
+
 std::string Range::describe(double scale, const std::string& unit) const {
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
   const std::string u = unit.empty() ? "" : " " + unit;
-  auto num = [&](double v) { return fmt::format("{:g}", v / scale); };
+  auto num = [&](double v) { return fmt::format("{:.15g}", documented(v, scale)); };
   if (has_min && has_max)
     return fmt::format("{} {} x {} {}{}", num(min), min_open ? "<" : "<=", max_open ? "<" : "<=", num(max),
                        u);
   if (has_min) return fmt::format("{} {}{}", min_open ? ">" : ">=", num(min), u);
   if (has_max) return fmt::format("{} {}{}", max_open ? "<" : "<=", num(max), u);
   return "any value";
+}
+
+std::string documented_unit(const Key& k) {
+  if (k.kind != Kind::kQuantity && k.kind != Kind::kQuantityList) return "";
+  return k.absolute_temperature ? "K" : k.display_unit;
+}
+
+double documented_scale(const Key& k) {
+  const std::string unit = documented_unit(k);
+  if (unit.empty() || k.absolute_temperature) return 1.0;
+  try {
+    return units::parse("1 " + unit).value_si;
+  } catch (const units::UnitError&) {
+    return 1.0;
+  }
+}
+
+std::string describe_range(const Key& k) {
+  return k.range.describe(documented_scale(k), documented_unit(k));
+}
+
+std::optional<double> accept_in_range(const Key& k, std::string_view text, double v_si) {
+  bool inside = false;
+  try {
+    const units::Written w = units::split_written(text);
+    inside = w.unit == documented_unit(k) ? k.range.contains_documented(w.number, documented_scale(k))
+                                          : k.range.contains_converted(v_si);
+  } catch (const units::UnitError&) {
+    inside = k.range.contains_converted(v_si);
+  }
+  if (!inside || std::isnan(v_si)) return std::nullopt;
+  if (!k.range.min_open && v_si < k.range.min) return k.range.min;
+  if (!k.range.max_open && v_si > k.range.max) return k.range.max;
+  return v_si;
 }
 
 Schema& Schema::add(Key k) {
@@ -164,14 +227,7 @@ void markdown_section(std::ostringstream& os, const Schema& s, const std::string
       std::string allowed;
       if (k.kind == Kind::kQuantity || k.kind == Kind::kNumber || k.kind == Kind::kInteger ||
           k.kind == Kind::kNumberList || k.kind == Kind::kQuantityList) {
-        double scale = 1.0;
-        if (!k.display_unit.empty() && !k.absolute_temperature) {
-          try {
-            scale = units::parse("1 " + k.display_unit).value_si;
-          } catch (const units::UnitError&) {
-          }
-        }
-        allowed = k.range.describe(scale, k.absolute_temperature ? "K" : k.display_unit);
+        allowed = describe_range(k);
       }
       std::string req =
           k.required ? "required" : (k.default_text ? "default `" + *k.default_text + "`" : "optional");

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "granutherm/dem/packing.hpp"
 
 namespace gt::coupling {
@@ -16,8 +18,10 @@ DemMaterials read_dem_materials(const config::ResolvedCase& c) {
     m.density = c.si(p + ".density");
     m.shear_modulus = c.si(p + ".shear_modulus");
     m.poisson_ratio = c.si(p + ".poisson_ratio");
-    // Only the hysteretic law uses Y; the cross-checks require it for every touching material then.
-    m.yield_strength = c.has(p + ".yield_strength") ? c.si(p + ".yield_strength") : 0.0;
+    // Only the hysteretic law uses Y (its K1), and the cross-checks require it for every touching material
+    // then; without one the plastic limit is infinite: Hertz-Mindlin never reads it, and the table refuses 0.
+    m.yield_strength =
+        c.has(p + ".yield_strength") ? c.si(p + ".yield_strength") : std::numeric_limits<double>::infinity();
     out.index[name] = out.table.add(m);
   }
   for (size_t i = 0; i < c.size("interactions"); ++i) {

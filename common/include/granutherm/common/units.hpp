@@ -83,6 +83,13 @@ class UnitError : public std::runtime_error {
 /// mass, time, temperature and angle (and if the UDUNITS-2 database cannot be loaded).
 Quantity parse(std::string_view text);
 
+/// "<number> [unit]" split as written, without looking the unit up: the number (strtod) and the trimmed
+/// unit text ("" for a plain number). Throws UnitError as parse does for a missing or non-finite number.
+struct Written {
+  double number = 0.0;
+  std::string unit;
+};
+Written split_written(std::string_view text);
 /// Parse and check the dimension; returns the SI value. For kTemperature, `absolute` selects
 /// absolute temperature (K) versus a temperature difference. For kAngularVelocity a reciprocal time
 /// counts revolutions (see above).

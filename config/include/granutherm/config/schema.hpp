@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "granutherm/common/units.hpp"
@@ -38,8 +39,16 @@ struct Range {
   bool min_open = false;
   bool max_open = false;
   bool contains(double v) const;
-  /// "> 0", "0 < x <= 1", "[0, 0.5)" ... in the key's display unit.
+  /// An SI value converted from a unit the range is not documented in: a bound counts as met within
+  /// kConversionUlps of it (the conversion rounds), so "3.141592653589793 rad" meets "<= 180 deg".
+  bool contains_converted(double v) const;
+  /// A bound as documented: SI / display scale, to 15 significant digits (pi rad -> 180 deg exactly).
+  static double documented(double bound_si, double display_scale);
+  /// A number written in the display unit, compared exactly with the documented bounds.
+  bool contains_documented(double number, double display_scale) const;
+  /// "> 0", "0 < x <= 1", "[0, 0.5)" ... in the key's display unit, the bounds as `documented`.
   std::string describe(double display_scale, const std::string& display_unit) const;
+  static constexpr int kConversionUlps = 4;
 };
 
 inline Range positive() {
@@ -78,6 +87,17 @@ struct Key {
   size_t min_items = 0;               ///< for lists
   size_t max_items = std::numeric_limits<size_t>::max();
 };
+
+/// The unit a key's range is documented in ("mm"; "K" for absolute temperatures; "" for plain numbers)
+/// and its SI value.
+std::string documented_unit(const Key& k);
+double documented_scale(const Key& k);
+/// The key's range in its documented unit, as messages and docs print it.
+std::string describe_range(const Key& k);
+/// The range check of a value as written (`text`, read as `v_si`): exact against the documented bounds
+/// when written in the documented unit, within a few ulps after a conversion. Returns the SI value (moved
+/// onto a closed SI bound it met, so that later code sees it inside the range), or nothing if outside.
+std::optional<double> accept_in_range(const Key& k, std::string_view text, double v_si);
 
 /// Cross-key check run after a section validated; throws ConfigError through the Reporter.
 class ResolvedCase;
