@@ -12,6 +12,7 @@
 #include "granutherm/common/progress.hpp"
 #include "granutherm/config/case.hpp"
 #include "granutherm/config/case_schema.hpp"
+#include "granutherm/config/feed_fit.hpp"
 #include "granutherm/coupling/dem_from_case.hpp"
 #include "granutherm/coupling/thermal_from_case.hpp"
 #include "granutherm/dem/material.hpp"
@@ -136,6 +137,14 @@ void print_feed(const config::ResolvedCase& c) {
              d.channel_area_m2 * 1e6, d.channel_volume_per_turn_m3 * 1e6);
   fmt::print("  screw length              {:.4g} mm ({:.3g} mm under the hopper opening)\n",
              g.screw.z_end_m * 1e3, g.hopper.z_end_m * 1e3);
+  {  // what the fit rules compared (config/src/feed_fit.cpp)
+    const config::FeedFit f = config::feed_fit(c);
+    fmt::print(
+        "  granule fit               largest granule {:.4g} x {:.4g} x {:.4g} mm; channel {:.4g} mm root to "
+        "bore x {:.4g} mm between the flights; hopper window {:.4g} x {:.4g} mm\n",
+        f.largest[0] * 1e3, f.largest[1] * 1e3, f.largest[2] * 1e3, f.channel_depth * 1e3,
+        f.channel_width * 1e3, f.window_length * 1e3, f.window_width * 1e3);
+  }
   {  // the back pressure: zone or plate, and the force it sets
     const double p_out = c.si("outlet.back_pressure");
     if (g.plate) {
@@ -203,6 +212,8 @@ int run_check(const CheckOptions& opt) {
   const config::ResolvedCase c = config::load_case(opt.case_file, config::case_schema(), overrides);
 
   fmt::print("case {} ({}): valid\n", c.text("case.name"), opt.case_file);
+  if (c.has_section("screw"))  // legal, but of little use: said before anything else
+    for (const auto& w : config::feed_fit_warnings(c)) fmt::print("warning: {}\n", w);
   fmt::print("\nmaterials\n");
   for (const auto& m : c.names("materials")) {
     const std::string p = "materials." + m;

@@ -12,7 +12,7 @@
 
 #include "granutherm/config/case.hpp"
 #include "granutherm/config/case_schema.hpp"
-#include "granutherm/dem/clump.hpp"
+#include "granutherm/config/feed_fit.hpp"
 
 namespace gt::config {
 
@@ -196,29 +196,6 @@ void require_material_pair(const ResolvedCase& c, const std::string& key) {
   if (!has_pair(c, g, c.text(key)))
     c.fail(key, fmt::format("the pair [{}, {}] is missing under 'interactions'", g, c.text(key)));
 }
-// The smallest sphere radius of the granule template over half its diameter (1 for spheres); the template
-// as gt::coupling::read_granule_template builds it.
-double smallest_sphere_fraction(const ResolvedCase& c) {
-  const std::string& shape = c.text("granules.shape");
-  if (shape == "sphere") return 1.0;
-  const double d = c.si("granules.diameter");
-  const int n = c.has("granules.sphere_count") ? static_cast<int>(c.integer("granules.sphere_count")) : 0;
-  std::vector<double> r;
-  if (shape == "cylinder") {
-    r = dem::cylinder_template(d, c.si("granules.length_ratio") * d, n,
-                               c.si("numerics.multisphere.volume_tolerance"))
-            .radius;
-  } else if (shape == "elliptical_cylinder") {
-    r = dem::elliptical_cylinder_template(d, c.si("granules.aspect_ratio"), c.si("granules.length_ratio") * d,
-                                          n, c.si("numerics.multisphere.envelope_tolerance"))
-            .radius;
-  } else {  // clump: [x, y, z, r, ...] in units of the diameter
-    const auto& v = c.list("granules.clump_spheres");
-    for (size_t k = 3; k < v.size(); k += 4) r.push_back(v[k] * d);
-  }
-  if (r.empty()) return 1.0;
-  return *std::min_element(r.begin(), r.end()) / (0.5 * d);
-}
 // Every wall material a feed run's granules touch: screw, barrel, end plate, hopper, outlet plate.
 std::vector<std::string> wall_materials(const ResolvedCase& c) {
   std::vector<std::string> m{c.text("screw.material"), c.text("barrel.material")};
@@ -274,6 +251,7 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
     c.fail("screw.flight_clearance",
            fmt::format("must be smaller than the smallest granule radius ({:.4g} mm{})", r_min * 1e3,
                        c.text("granules.shape") == "sphere" ? "" : ", the smallest sphere of a pellet"));
+  check_feed_fit(c);
   if (c.has_section("barrel.grooves")) {
     if (c.text("barrel.grooves.kind") == "helical" && !c.has("barrel.grooves.lead"))
       c.fail("barrel.grooves", "helical grooves need `lead`");

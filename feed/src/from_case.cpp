@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "granutherm/config/feed_fit.hpp"
 #include "granutherm/coupling/dem_from_case.hpp"
 
 namespace gt::feed {
@@ -55,18 +56,7 @@ FeedGeometry read_feed_geometry(const config::ResolvedCase& c) {
   FeedGeometry g;
   const double opening = c.si("barrel.hopper_opening_length");
   g.conveying_length_m = c.si("barrel.length_after_hopper");
-  g.screw.diameter_m = c.si("screw.diameter");
-  g.screw.channel_depth_m = c.si("screw.channel_depth");
-  g.screw.lead_m = c.si("screw.lead");
-  g.screw.flight_width_m = c.si("screw.flight_width");
-  g.screw.clearance_m = c.si("screw.flight_clearance");
-  g.screw.tip_edge_radius_m = c.si("screw.flight_edge_radius");
-  g.screw.root_fillet_radius_m = c.si("screw.root_fillet_radius");
-  g.screw.z_start_m = 0.0;
-  g.screw.z_end_m = opening + g.conveying_length_m;
-  // the run's one conversion of screw.speed [rad/s]: the geometry's omega (signed to convey toward +z) and
-  // the block-flow model's N are made from it
-  g.screw.speed_rev_s = c.si("screw.speed") / (2.0 * std::numbers::pi);
+  g.screw = config::read_screw_params(c);  // the one the case's fit checks built
   g.hopper = HopperWindow{.enabled = true,
                           .z_begin_m = 0.0,
                           .z_end_m = opening,
