@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 
+#include "check_other_files.hpp"
 #include "commands.hpp"
 #include "granutherm/common/progress.hpp"
 #include "granutherm/config/case.hpp"
@@ -207,6 +208,7 @@ void print_feed(const config::ResolvedCase& c) {
 }
 
 int run_check(const CheckOptions& opt) {
+  if (const std::optional<int> other = check_other_file(opt.case_file, opt.sets)) return *other;
   std::vector<config::Override> overrides;
   for (const auto& s : opt.sets) overrides.push_back(config::parse_override(s));
   const config::ResolvedCase c = config::load_case(opt.case_file, config::case_schema(), overrides);

@@ -491,6 +491,19 @@ ResolvedCase load_case(const std::string& path, const Schema& schema,
   return load_case_text(ss.str(), path, schema, overrides);
 }
 
+std::vector<std::string> top_level_keys(const std::string& path) {
+  std::vector<std::string> keys;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!root.IsMap()) return keys;
+    for (auto it = root.begin(); it != root.end(); ++it)
+      if (it->first.IsScalar()) keys.push_back(it->first.Scalar());
+  } catch (const YAML::Exception&) {
+    keys.clear();
+  }
+  return keys;
+}
+
 Override parse_override(const std::string& arg) {
   size_t eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 > arg.size())

@@ -85,6 +85,10 @@ ResolvedCase load_case(const std::string& path, const Schema& schema,
 ResolvedCase load_case_text(const std::string& text, const std::string& name, const Schema& schema,
                             const std::vector<Override>& overrides = {});
 
+/// The top-level keys of a YAML file in file order; empty when it cannot be read, parsed or is not a
+/// mapping (load_case then says why). For telling a case from a plan or a measured file.
+std::vector<std::string> top_level_keys(const std::string& path);
+
 /// Parse "key.path=value" (the --set syntax); throws ConfigError on a malformed override.
 Override parse_override(const std::string& arg);
 
