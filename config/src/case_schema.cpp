@@ -68,8 +68,11 @@ std::shared_ptr<Schema> material_entry() {
   s->quantity("shear_modulus", u::kPressure, positive(), "MPa",
               "shear modulus G (the real value; no stiffness scaling)");
   s->number("poisson_ratio", closed_open(0.0, 0.5), "Poisson's ratio nu");
-  s->quantity("yield_strength", u::kPressure, positive(), "MPa",
-              "yield strength Y (hysteretic contact law: K1 = 5 R* min(Y1, Y2)); required by that law")
+  s->quantity(
+       "yield_strength", u::kPressure, positive(), "MPa",
+       "yield strength Y: required by the hysteretic contact law (K1 = 5 R* min(Y1, Y2)) for every material "
+       "that touches, and by heat (contact conduction's plastic radius sqrt(F_n/(3 pi Y))) for the "
+       "granule and wall materials; Hertz-Mindlin's mechanics do not use it")
       .optional();
   s->string("yield_strength_source", "where the yield strength comes from (datasheet, test, paper)")
       .optional();
