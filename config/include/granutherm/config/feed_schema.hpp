@@ -18,7 +18,8 @@ std::shared_ptr<Schema> feed_run_section();
 std::shared_ptr<Schema> feed_numerics_section();
 
 class ResolvedCase;
-/// Cross-checks of the feed sections (clearance below the smallest granule radius, materials and pairs).
+/// Cross-checks of the feed sections (clearance below the smallest granule radius, materials and pairs, the
+/// fit of the granules: feed_fit.hpp).
 void check_feed(const ResolvedCase& c, const std::string& section);
 
 }  // namespace gt::config
