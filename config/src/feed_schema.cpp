@@ -6,12 +6,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "granutherm/config/case.hpp"
 #include "granutherm/config/case_schema.hpp"
-#include "granutherm/dem/clump.hpp"
+#include "granutherm/config/feed_fit.hpp"
 
 namespace gt::config {
 
@@ -55,7 +56,7 @@ std::shared_ptr<Schema> barrel_section() {
             "barrel material (under `materials`); its pair with the granules sets the barrel friction");
   s->quantity("hopper_opening_length", u::kLength, positive(), "mm",
               "axial length of the opening (seed: 90 mm)");
-  s->quantity("hopper_opening_angle", u::kAngle, open_closed(0.0, 3.14159265358979), "deg",
+  s->quantity("hopper_opening_angle", u::kAngle, open_closed(0.0, std::numbers::pi), "deg",
               "full opening angle of the window, centred at the top");
   s->quantity("length_after_hopper", u::kLength, positive(), "mm",
               "screw length after the opening (seed: 6 D)");
@@ -195,28 +196,12 @@ void require_material_pair(const ResolvedCase& c, const std::string& key) {
   if (!has_pair(c, g, c.text(key)))
     c.fail(key, fmt::format("the pair [{}, {}] is missing under 'interactions'", g, c.text(key)));
 }
-// The smallest sphere radius of the granule template over half its diameter (1 for spheres); the template
-// as gt::coupling::read_granule_template builds it.
-double smallest_sphere_fraction(const ResolvedCase& c) {
-  const std::string& shape = c.text("granules.shape");
-  if (shape == "sphere") return 1.0;
-  const double d = c.si("granules.diameter");
-  const int n = c.has("granules.sphere_count") ? static_cast<int>(c.integer("granules.sphere_count")) : 0;
-  std::vector<double> r;
-  if (shape == "cylinder") {
-    r = dem::cylinder_template(d, c.si("granules.length_ratio") * d, n,
-                               c.si("numerics.multisphere.volume_tolerance"))
-            .radius;
-  } else if (shape == "elliptical_cylinder") {
-    r = dem::elliptical_cylinder_template(d, c.si("granules.aspect_ratio"), c.si("granules.length_ratio") * d,
-                                          n, c.si("numerics.multisphere.envelope_tolerance"))
-            .radius;
-  } else {  // clump: [x, y, z, r, ...] in units of the diameter
-    const auto& v = c.list("granules.clump_spheres");
-    for (size_t k = 3; k < v.size(); k += 4) r.push_back(v[k] * d);
-  }
-  if (r.empty()) return 1.0;
-  return *std::min_element(r.begin(), r.end()) / (0.5 * d);
+// Every wall material a feed run's granules touch: screw, barrel, end plate, hopper, outlet plate.
+std::vector<std::string> wall_materials(const ResolvedCase& c) {
+  std::vector<std::string> m{c.text("screw.material"), c.text("barrel.material")};
+  for (const char* key : {"barrel.end_plate_material", "hopper.material", "outlet.plate.material"})
+    if (c.has(key)) m.push_back(c.text(key));
+  return m;
 }
 }  // namespace
 
@@ -252,7 +237,7 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
              fmt::format("must be before the end of the run ({:g} s)", c.si("feed_run.duration")));
     if (c.has_section("shear_bed")) c.fail("feed_run", "a case is either a shear bed or a feed section");
   }
-  require_yield_strengths(c, {c.text("screw.material"), c.text("barrel.material")});
+  require_yield_strengths(c, wall_materials(c));
   const double D = c.si("screw.diameter"), h = c.si("screw.channel_depth");
   if (!(2.0 * h < D))
     c.fail("screw.channel_depth", fmt::format("must be less than D/2 = {:g} mm", 0.5e3 * D));
@@ -266,10 +251,11 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
     c.fail("screw.flight_clearance",
            fmt::format("must be smaller than the smallest granule radius ({:.4g} mm{})", r_min * 1e3,
                        c.text("granules.shape") == "sphere" ? "" : ", the smallest sphere of a pellet"));
+  check_feed_fit(c);
   if (c.has_section("barrel.grooves")) {
     if (c.text("barrel.grooves.kind") == "helical" && !c.has("barrel.grooves.lead"))
       c.fail("barrel.grooves", "helical grooves need `lead`");
-    const double gap = 3.14159265358979 * (D + 2 * c.si("screw.flight_clearance")) /
+    const double gap = std::numbers::pi * (D + 2 * c.si("screw.flight_clearance")) /
                        static_cast<double>(c.integer("barrel.grooves.count"));
     if (!(c.si("barrel.grooves.width") < gap))
       c.fail("barrel.grooves.width",
