@@ -102,6 +102,18 @@ void expect_same_answers(const fs::path& straight, const fs::path& continued, bo
   EXPECT_EQ(log, text_of(continued / "outlet_granules.csv"));
 }
 
+// The straight run of kFull (and one more --set unless empty) in a child process, to be signalled.
+pid_t spawn_full_run(const std::string& case_file, const fs::path& out, const std::string& extra_set) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const std::string o = out.string();
+  const char* extra = extra_set.empty() ? nullptr : "--set";
+  execl(kBin.c_str(), kBin.c_str(), "run", case_file.c_str(), "-o", o.c_str(), "-j", "1", "-q", "--set",
+        "feed_run.measure_after=60 ms", "--set", "output.frame_interval=10 ms", "--set",
+        "feed_run.duration=160 ms", extra, extra_set.c_str(), static_cast<char*>(nullptr));
+  _exit(127);
+}
+
 }  // namespace
 
 TEST(FeedRestart, ExtendedRunContinuesBitIdentically) {
@@ -200,15 +212,8 @@ TEST(FeedRestart, AnotherThreadCountContinuesBitIdentically) {
 TEST(FeedRestart, SigtermWritesACheckpointAndItsContinuationMatches) {
   const fs::path straight = scratch("sig_straight"), out = scratch("sig");
   ASSERT_EQ(run(straight, kFull).code, 0);
-  pid_t pid = fork();
+  const pid_t pid = spawn_full_run(kCase, out, "");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string o = out.string();
-    execl(kBin.c_str(), kBin.c_str(), "run", kCase.c_str(), "-o", o.c_str(), "-j", "1", "-q", "--set",
-          "feed_run.measure_after=60 ms", "--set", "output.frame_interval=10 ms", "--set",
-          "feed_run.duration=160 ms", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Interrupt once a few frames are out (t >= 20 ms), before the end.
   for (int i = 0; i < 400 && !fs::exists(out / "run.frames" / "000003.h5"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -243,16 +248,8 @@ TEST(FeedRestart, SigkillAtARandomStepLeavesARunThatRestartsBitIdentically) {
             : static_cast<unsigned>(std::chrono::system_clock::now().time_since_epoch().count());
   std::mt19937 rng(seed);
   std::cout << "kill seed " << seed << " (rerun with GT_KILL_SEED=" << seed << ")\n";
-  pid_t pid = fork();
+  const pid_t pid = spawn_full_run(heat, out, "numerics.checkpoint_interval=10 ms");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string o = out.string();
-    execl(kBin.c_str(), kBin.c_str(), "run", heat.c_str(), "-o", o.c_str(), "-j", "1", "-q", "--set",
-          "feed_run.measure_after=60 ms", "--set", "output.frame_interval=10 ms", "--set",
-          "feed_run.duration=160 ms", "--set", "numerics.checkpoint_interval=10 ms",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // after the first periodic checkpoint, somewhere in the rest of the run (a straight run's length)
   for (int i = 0; i < 3000 && !fs::exists(out / "checkpoint.bin"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
