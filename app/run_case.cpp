@@ -86,7 +86,11 @@ void print_feed_heat(const io::Json& s) {
 
 // Pinches (dem/guards.hpp): contact-steps beyond the pinch level that did not stop the run.
 void print_pinches(const io::Json& p) {
-  if (p.at("contact_steps").as_int() == 0) return;
+  if (p.at("contact_steps").as_int() == 0) {
+    fmt::print("  pinches                   none beyond {:.0f} % of the radius\n",
+               100.0 * p.at("above_fraction_of_radius").as_double());
+    return;
+  }
   const auto& L = p.at("largest");
   const auto& x = L.at("position_m");
   fmt::print(
