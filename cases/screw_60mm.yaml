@@ -85,6 +85,7 @@ barrel:
   hopper_opening_length: 180 mm
   hopper_opening_angle: 90 deg
   length_after_hopper: 360 mm
+  hopper_edge_radius: 0 mm        # sharp, as the seed's EDEM geometry (docs/screw-geometry.md#rounded-hopper-edge)
 
 hopper:
   material: barrel_steel

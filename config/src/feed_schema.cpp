@@ -59,6 +59,11 @@ std::shared_ptr<Schema> barrel_section() {
               "full opening angle of the window, centred at the top");
   s->quantity("length_after_hopper", u::kLength, positive(), "mm",
               "screw length after the opening (seed: 6 D)");
+  s->quantity(
+       "hopper_edge_radius", u::kLength, non_negative(), "mm",
+       "fillet of the opening's edges with the bore; 0: sharp (the seed's EDEM geometry); at most half "
+       "the opening's length, opening angle below 180 deg, smooth bore only (docs/screw-geometry.md)")
+      .defaults_to("0 mm");
   s->section("grooves", grooves, "grooved bore (optional)").optional();
   s->string("end_plate_material",
             "material of the closed upstream end (under `materials`); absent: the barrel's, as `check` says")

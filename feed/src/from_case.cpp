@@ -70,7 +70,21 @@ FeedGeometry read_feed_geometry(const config::ResolvedCase& c) {
   g.hopper = HopperWindow{.enabled = true,
                           .z_begin_m = 0.0,
                           .z_end_m = opening,
-                          .half_angle_rad = 0.5 * c.si("barrel.hopper_opening_angle")};
+                          .half_angle_rad = 0.5 * c.si("barrel.hopper_opening_angle"),
+                          .edge_radius_m = c.si("barrel.hopper_edge_radius")};
+  if (g.hopper.edge_radius_m > 0.0) {  // the fillet's limits (ScrewBarrelGeometry), with the key named
+    if (!(2.0 * g.hopper.edge_radius_m <= opening))
+      c.fail("barrel.hopper_edge_radius",
+             fmt::format("{:g} mm is more than half the opening's length ({:g} mm)",
+                         g.hopper.edge_radius_m * 1e3, 0.5 * opening * 1e3));
+    if (!(g.hopper.half_angle_rad < 0.5 * std::numbers::pi))
+      c.fail("barrel.hopper_edge_radius",
+             "a rounded edge needs barrel.hopper_opening_angle below 180 deg (at 180 deg the window's side "
+             "walls are tangent to the bore: there is no edge); set 0 mm");
+    if (c.has_section("barrel.grooves"))
+      c.fail("barrel.hopper_edge_radius",
+             "a rounded hopper edge in a grooved bore is not modelled; set 0 mm");
+  }
   if (c.text("outlet.back_pressure_by") == "plate") {
     g.plate = true;
     g.flange = {.enabled = true, .z_m = g.screw.z_end_m + c.si("outlet.plate.chamber_length")};

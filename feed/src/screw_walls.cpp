@@ -197,6 +197,7 @@ std::vector<std::pair<std::string, double>> ScrewBarrelWalls::parameters() const
           {"hopper_window.z_begin_m", h.z_begin_m},
           {"hopper_window.z_end_m", h.z_end_m},
           {"hopper_window.half_angle_rad", h.half_angle_rad},
+          {"hopper_window.edge_radius_m", h.edge_radius_m},
           {"screw.omega", g_.omega()},
           {"screw.c", g_.c()},
           {"screw.root_radius", g_.root_radius()},

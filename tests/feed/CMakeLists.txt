@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Feed section: analytic screw/barrel geometry and the block-flow baseline (labels unit + feed).
 gt_add_test(NAME test_blockflow SOURCES test_blockflow.cpp LIBS granutherm_blockflow LABELS unit feed)
-gt_add_test(NAME test_screw_geometry SOURCES test_screw_geometry.cpp test_barrel_geometry.cpp test_screw_flight_end.cpp LIBS granutherm_screw_geometry LABELS unit feed)
+gt_add_test(NAME test_screw_geometry SOURCES test_screw_geometry.cpp test_barrel_geometry.cpp test_screw_flight_end.cpp test_hopper_fillet.cpp LIBS granutherm_screw_geometry LABELS unit feed)
 gt_add_test(NAME test_outlet_flange SOURCES test_outlet_flange.cpp LIBS granutherm_screw_geometry LABELS unit feed)
 gt_add_test(NAME test_screw_wall SOURCES test_screw_wall.cpp LIBS granutherm_feed LABELS unit feed)
 # The feed-section run through the binary.
@@ -16,3 +16,6 @@ add_dependencies(test_feed_restart granutherm)
 # `granutherm bench b3 --start RUN`: the test stand's benchmark from a run's checkpoint, through the binary.
 gt_add_test(NAME test_bench_b3 SOURCES test_bench_b3.cpp LABELS unit feed)
 add_dependencies(test_bench_b3 granutherm)
+# barrel.hopper_edge_radius through the binary: its range and refusals (exit 2 naming the key).
+gt_add_test(NAME test_hopper_edge_key SOURCES test_hopper_edge_key.cpp LABELS unit feed)
+add_dependencies(test_hopper_edge_key granutherm)

@@ -31,12 +31,18 @@ void ScrewBarrelGeometry::query_barrel(const Eigen::Vector3d& p, double radius, 
   }
   if (rho + reach < r_bore_ || p.z() + reach < s_.z_start_m) return;
   // the point's angle only where the hopper window or the grooves ask for it (atan2 is not cheap)
-  const bool window_z = w_.enabled && p.z() >= w_.z_begin_m && p.z() <= w_.z_end_m;
+  const bool rounded = w_.edge_radius_m > 0.0;  // rounded edge: hopper_fillet.cpp, no angle needed
+  const bool window_z = w_.enabled && !rounded && p.z() >= w_.z_begin_m && p.z() <= w_.z_end_m;
   const bool grooved = g_.kind != GrooveKind::none;
   const double theta = window_z || grooved ? std::atan2(p.y(), p.x()) : 0.0;
   const double ct = rho > 0.0 ? p.x() / rho : 1.0, st = rho > 0.0 ? p.y() / rho : 0.0;
   if (window_z && in_window(theta, p.z())) {
     hopper_rim(p, rho, radius, skin, out);
+    return;
+  }
+  if (rounded && w_.enabled && p.z() >= fillet_z_lo_ && p.z() <= fillet_z_hi_ &&
+      in_fillet_zone(p.z(), ct, st)) {
+    hopper_fillet(p, radius, skin, out);
     return;
   }
   if (f_.enabled && p.z() > f_.z_m) {  // beyond the bore's end: the flange's face or its lip

@@ -141,10 +141,24 @@ ScrewBarrelGeometry::ScrewBarrelGeometry(const ScrewParams& s, const GrooveParam
   if (w.enabled) {
     require(w.z_end_m > w.z_begin_m, "hopper window z_end must be > z_begin");
     require(w.half_angle_rad > 0.0 && w.half_angle_rad < kPi, "hopper half angle must be in (0, pi)");
+    require(w.edge_radius_m >= 0.0, "hopper edge radius must be >= 0");
+    if (w.edge_radius_m > 0.0) {
+      require(
+          w.half_angle_rad < 0.5 * kPi,
+          "a rounded hopper edge needs an opening angle below 180 deg (at 180 deg the window's side walls "
+          "are tangent to the bore: there is no edge)");
+      require(g.kind == GrooveKind::none, "a rounded hopper edge in a grooved bore is not modelled");
+      require(2.0 * w.edge_radius_m <= w.z_end_m - w.z_begin_m,
+              "hopper edge radius must not exceed half the opening's length");
+      require(w.z_begin_m <= s.z_start_m || w.z_begin_m - w.edge_radius_m >= s.z_start_m,
+              "the hopper edge's upstream fillet would cut the end plate");
+    }
+    init_fillet();
   }
   if (f.enabled) {
     require(f.z_m >= s.z_end_m, "the outlet flange must lie at or beyond the flight's end");
-    require(!w.enabled || f.z_m > w.z_end_m, "the outlet flange must lie beyond the hopper window");
+    require(!w.enabled || f.z_m > w.z_end_m + w.edge_radius_m,
+            "the outlet flange must lie beyond the hopper window");
     require(g.kind == GrooveKind::none || f.z_m > g.z_end_m, "the outlet flange must lie beyond the grooves");
   }
 }

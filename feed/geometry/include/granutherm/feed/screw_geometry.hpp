@@ -51,6 +51,25 @@
 // line/helix/arc edges with their own contacts; concave corners inside the groove give two contacts.
 // Hopper window: over [z_begin, z_end] and lab angles within +-alpha of +y the bore is absent (no barrel
 // contact); the window's rim (two axial lines, two arcs) is a sharp edge and reports a hopper_edge contact.
+// Rounded hopper edge (edge_radius r > 0; docs/screw-geometry.md#rounded-hopper-edge): the window's walls
+// above the bore are the vertical planes x = +-a, a = R_b sin(alpha), and the planes z = z_begin, z_end (the
+// feed run's hopper walls); the barrel is the solid S = {rho >= R_b} minus the hopper prism H = {|x| <= a,
+// z_begin <= z <= z_end, y >= 0}, and the rounded barrel is its opening by a ball of radius r: the union of
+// the balls of radius r inside S. Its convex edges become fillets of radius r tangent to both faces (G1);
+// its concave hopper corners stay sharp. Exactly: the ball centres form E = {rho >= R = R_b + r} minus
+// (H + ball r), whose edge is the G1 curve K: the axial lines (+-(a + r), C_y, z), C_y = sqrt(R^2 - (a+r)^2)
+// (fillet = cylinder of radius r), the arcs rho = R, z = z_end + r (and z_begin - r where the window does not
+// start at the end plate) over |x| <= a (fillet = torus section), and at the four corners the curves
+// x = +-(a + r cos phi), z - z_end = r sin phi, rho = R, phi in [0, pi/2] (fillet = the pipe of radius r
+// about them: the corner blend). Distance of a centre P from the fillet = |P - K*| - r, K* the nearest point
+// of K (line: projection; arc: P's azimuth; corner curve: samples then safeguarded Newton on the 1-D minimum,
+// to machine precision); normal (P - K*)/|P - K*|. Dispatch as for the sharp rim: where the radial
+// projection R e_rho(P) of P lies off E (within r of the hopper prism: the window widened by the fillet),
+// the fillet reports one hopper_edge contact and the bore none; elsewhere the bore. On that boundary the two
+// distances are equal (K lies on the cylinder R), so the barrel's distance is continuous and the gap bounds
+// of the surface groups stay lower bounds; every fillet point has rho >= R_b (may_touch unchanged). r = 0 is
+// the sharp rim above, evaluated by the same code as before (bit for bit). The window's flat walls begin at
+// the fillet's tangent lines: rho = hopper_side_wall_radius() on the side planes, R_b + r on the end planes.
 // Outlet flange (optional, OutletFlange): the bore ends at z = z_f in the barrel's flange face, the plane
 // z = z_f (fluid side z > z_f) for rho >= R_b; their edge, the circle rho = R_b at z_f, is sharp and has its
 // own contact (the lip). Voronoi regions: bore for z <= z_f, face for rho >= R_b and z >= z_f, lip for
@@ -62,6 +81,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace gt::feed {
@@ -161,6 +181,7 @@ struct HopperWindow {
   bool enabled = false;
   double z_begin_m = 0.0, z_end_m = 0.0;
   double half_angle_rad = 0.0;  ///< the window spans lab angles pi/2 +- half_angle (about +y)
+  double edge_radius_m = 0.0;  ///< r, fillet of the edges between the bore and the window's walls (0 = sharp)
 };
 
 /// The bore ends at z_m in the barrel's outlet flange (a seat for an outlet plate beyond it).
@@ -213,6 +234,11 @@ class ScrewBarrelGeometry {
   double tip_radius() const { return r_tip_; }
   double bore_radius() const { return r_bore_; }
   double flight_half_axial_width() const { return half_b_; }
+  /// rho at which the window's side planes x = +-R_b sin(alpha) become flat (their tangent line with the
+  /// fillet; R_b for a sharp edge); the end planes' is R_b + edge radius. The hopper's plane walls act from
+  /// there (a plane acting below it overlaps the fillet).
+  double hopper_side_wall_radius() const { return std::hypot(fillet_a_, fillet_cy_); }
+  double hopper_end_wall_radius() const { return r_bore_ + w_.edge_radius_m; }
 
   /// docs/physics/screw-geometry-and-block-flow.md#geometry: the flight clearance must be smaller than the
   /// smallest sphere radius (pellets must not wedge into the gap). Throws std::invalid_argument saying what
@@ -241,6 +267,9 @@ class ScrewBarrelGeometry {
   void grooves(const Eigen::Vector3d& p, double rho, double theta, double radius, double skin,
                WallContacts& out, bool& bore_in_groove) const;
   void hopper_rim(const Eigen::Vector3d& p, double rho, double radius, double skin, WallContacts& out) const;
+  bool in_fillet_zone(double z, double ct, double st) const;
+  void hopper_fillet(const Eigen::Vector3d& p, double radius, double skin, WallContacts& out) const;
+  void init_fillet();
   bool in_window(double theta, double z) const;
 
   ScrewParams s_;
@@ -252,6 +281,11 @@ class ScrewBarrelGeometry {
   double c_g_ = 0.0;                              ///< groove lead / (2 pi) (helical)
   double beta_ = 0.0;                             ///< groove angular half-width
   std::array<detail::ProfilePiece, 7> pieces_{};  ///< flight profile: flanks, tip, tip edges, root fillets
+  // rounded hopper edge: a = R_b sin(alpha), the fillet's axial centre lines at (+-(a + r), C_y); the
+  // window's z range widened by the fillet; whether z_begin is an edge (the window starts downstream of the
+  // end plate)
+  double fillet_a_ = 0.0, fillet_cy_ = 0.0, fillet_z_lo_ = 0.0, fillet_z_hi_ = 0.0;
+  bool fillet_upstream_ = false;
 };
 
 /// Derived quantities for `granutherm check` (docs/physics/seed-parameters.md#consistency-checks,
