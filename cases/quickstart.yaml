@@ -98,7 +98,7 @@ barrel:
   hopper_opening_length: 60 mm    # reduced (seed: 90 mm)
   hopper_opening_angle: 90 deg
   length_after_hopper: 60 mm      # 2 D (seed: 6 D)
-  hopper_edge_radius: 0 mm        # sharp, as the seed's EDEM geometry (docs/screw-geometry.md#rounded-hopper-edge)
+  hopper_edge_radius: 0 mm        # sharp: the seed's EDEM geometry; a machined edge is broken 0.5-1 mm (validation/report/hopper_edge.md)
 
 hopper:
   material: barrel_steel
