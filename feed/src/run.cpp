@@ -298,15 +298,21 @@ double FeedSection::drive_torque() const {
 // 3. Hopper: side walls x = +-half_w, end walls z = 0 and z = L_open, all acting only above the bore;
 // a lid at the hopper's top.
 void FeedSection::add_hopper() {
-  auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name) {
+  // A rounded edge: the planes act from the fillet's tangent lines
+  // (docs/screw-geometry.md#rounded-hopper-edge); the back wall meets the end plate in one plane (no edge
+  // there).
+  const bool rounded = fg.hopper.edge_radius_m > 0.0;
+  const double side_from = rounded ? geo.hopper_side_wall_radius() : Rb;
+  const double front_from = rounded ? geo.hopper_end_wall_radius() : Rb;
+  auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name, double from) {
     dem::Wall w = dem::Wall::plane(point, normal, hopper_mat, name);
-    w.mask = {.outside_radius = Rb, .max_z = z_end};  // not in the plate's gap, outside the bore radius too
+    w.mask = {.outside_radius = from, .max_z = z_end};  // not in the plate's gap, outside the bore radius too
     hopper_walls.push_back(sys.add_wall(w));
   };
-  hopper_wall({half_w, 0, 0}, {-1, 0, 0}, "hopper_side_right");
-  hopper_wall({-half_w, 0, 0}, {1, 0, 0}, "hopper_side_left");
-  hopper_wall({0, 0, 0}, {0, 0, 1}, "hopper_back");
-  hopper_wall({0, 0, L_open}, {0, 0, -1}, "hopper_front");
+  hopper_wall({half_w, 0, 0}, {-1, 0, 0}, "hopper_side_right", side_from);
+  hopper_wall({-half_w, 0, 0}, {1, 0, 0}, "hopper_side_left", side_from);
+  hopper_wall({0, 0, 0}, {0, 0, 1}, "hopper_back", Rb);
+  hopper_wall({0, 0, L_open}, {0, 0, -1}, "hopper_front", front_from);
   hopper_walls.push_back(
       sys.add_wall(dem::Wall::plane({0, Rb + hopper_h, 0}, {0, -1, 0}, hopper_mat, "hopper_lid")));
 }
