@@ -11,7 +11,7 @@ velocities of every sphere. All spheres become atom type 1 (the granule material
 and screw steels of the meshes); ids are renumbered 1..N in granutherm's id order.
 
 Angular velocities: granutherm's frames do not store them, but RUN_DIR/checkpoint.bin holds the same state with
-every particle array. They are read from its System part ("GTDEMSYS", format version 6 of
+every particle array. They are read from its System part ("GTDEMSYS", format version 6 or 7 of
 dem/src/system_checkpoint.cpp: the PART section's id, material, radius, mass, inv_mass, inertia, inv_inertia, x,
 v, omega) and used only when its ids, radii, positions and velocities are bitwise those of the frame. Otherwise
 (another format version, another state) the script stops, unless --no-omega is given: then they are zero.
@@ -27,7 +27,8 @@ import sys
 
 import numpy as np
 
-SYSTEM_MAGIC, SYSTEM_VERSION = b"GTDEMSYS", 6
+SYSTEM_MAGIC = b"GTDEMSYS"
+SYSTEM_VERSIONS = (6, 7)  # 7 changed CASE, ANLY and MISC (the guards, the pinches), not SIZE or PART
 
 
 def last_frame(run_dir):
@@ -80,8 +81,8 @@ def checkpoint_particles(path):
     version, bom = struct.unpack("<II", data[at + 8:at + 16])
     if bom != 0x01020304:
         raise ValueError("another byte order")
-    if version != SYSTEM_VERSION:
-        raise ValueError(f"System checkpoint format {version}, this script reads {SYSTEM_VERSION}")
+    if version not in SYSTEM_VERSIONS:
+        raise ValueError(f"System checkpoint format {version}, this script reads {SYSTEM_VERSIONS}")
     c = Cursor(data, at + 16)
     if c.take(4) != b"SIZE":
         raise ValueError("no SIZE section after the System's header")
