@@ -17,6 +17,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import lammps_data  # noqa: E402 (bench/lammps_data.py)
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -46,21 +49,10 @@ def main():
         ids, x, r, v = s["id"][:], s["position"][:], s["radius"][:], s["velocity"][:]
     order = np.argsort(ids)
     x, r, v = x[order], r[order], v[order]
-    lo, hi = np.array(a.box[0::2]), np.array(a.box[1::2])
-    if np.any(x - r[:, None] < lo) or np.any(x + r[:, None] > hi):
-        raise SystemExit("fill_to_data.py: a sphere lies outside the box given with --box")
+    lo, hi = lammps_data.check_in_box(x, r, a.box, "fill_to_data.py")
     n = len(r)
-    with open(a.out, "w") as f:
-        f.write(f"LIGGGHTS data file: granutherm initial fill {fpath} (t = 0, {n} spheres)\n\n")
-        f.write(f"{n} atoms\n3 atom types\n\n")
-        for k, ax in enumerate("xyz"):
-            f.write(f"{lo[k]:.9g} {hi[k]:.9g} {ax}lo {ax}hi\n")
-        f.write("\nAtoms\n\n")
-        for i in range(n):
-            f.write(f"{i + 1} 1 {2.0 * r[i]:.12g} {a.density:.9g} {x[i, 0]:.12g} {x[i, 1]:.12g} {x[i, 2]:.12g}\n")
-        f.write("\nVelocities\n\n")
-        for i in range(n):
-            f.write(f"{i + 1} {v[i, 0]:.12g} {v[i, 1]:.12g} {v[i, 2]:.12g} 0 0 0\n")
+    lammps_data.write_data(a.out, f"granutherm initial fill {fpath} (t = 0, {n} spheres)", lo, hi, r, a.density, x, v,
+                           digits=12)
     print(f"fill_to_data: {n} spheres, radii {r.min()*1e3:.4f}-{r.max()*1e3:.4f} mm (mean {r.mean()*1e3:.4f}), "
           f"z {x[:, 2].min()*1e3:.2f}-{x[:, 2].max()*1e3:.2f} mm, |v| max {np.abs(v).max():.3g} m/s -> {a.out}")
 

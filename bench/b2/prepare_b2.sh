@@ -14,7 +14,7 @@ exe=${GT_EXE:-$repo/build/app/granutherm}
 py=/usr/bin/python3
 [ -f "$case_file" ] || { echo "prepare_b2.sh: missing $case_file" >&2; exit 2; }
 stl_args=${B2_STL_ARGS:-}
-stamp=$( (cat "$case_file" "$here/make_stl.py" "$here/fill_to_data.py"; echo "$stl_args") | sha256sum | cut -c1-16)
+stamp=$( (cat "$case_file" "$here/make_stl.py" "$here/fill_to_data.py" "$here/../lammps_data.py"; echo "$stl_args") | sha256sum | cut -c1-16)
 if [ -f "$cache/stamp" ] && [ "$(cat "$cache/stamp")" = "$stamp" ] && [ -f "$cache/b2_fill.data" ]; then
   echo "$cache"; exit 0
 fi

@@ -93,7 +93,7 @@ liggghts_inputs() {
   for law in hertz_mindlin hysteretic; do
     fill="$cache/fill_$law"
     [ -f "$fill/stamp" ] || continue
-    stamp=$( (cat "$here/state_to_data.py" "$fill/stamp" "$cache/stl.stamp") | sha256sum | cut -c1-16)
+    stamp=$( (cat "$here/state_to_data.py" "$here/../lammps_data.py" "$fill/stamp" "$cache/stl.stamp") | sha256sum | cut -c1-16)
     if [ -f "$cache/b3_$law.stamp" ] && [ "$(cat "$cache/b3_$law.stamp")" = "$stamp" ] && [ -f "$cache/b3_$law.data" ]; then
       continue
     fi

@@ -27,6 +27,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import lammps_data  # noqa: E402 (bench/lammps_data.py)
+
 SYSTEM_MAGIC = b"GTDEMSYS"
 SYSTEM_VERSIONS = (6, 7)  # 7 changed CASE, ANLY and MISC (the guards, the pinches), not SIZE or PART
 
@@ -138,21 +141,10 @@ def main():
                              "(ids, radii, positions or velocities differ); --no-omega to go on without it")
         w = p["omega"][o].copy()
         omega_from = f"{ck} (ids, radii, positions, velocities bitwise those of the frame)"
-    lo, hi = np.array(a.box[0::2]), np.array(a.box[1::2])
-    if np.any(x - r[:, None] < lo) or np.any(x + r[:, None] > hi):
-        raise SystemExit("state_to_data.py: a sphere lies outside the box given with --box")
+    lo, hi = lammps_data.check_in_box(x, r, a.box, "state_to_data.py")
     n = len(r)
-    with open(a.out, "w") as f:
-        f.write(f"LIGGGHTS data file: granutherm filled state {fpath} (step {step}, t = {time:.9g} s, {n} spheres)\n\n")
-        f.write(f"{n} atoms\n3 atom types\n\n")
-        for k, ax in enumerate("xyz"):
-            f.write(f"{lo[k]:.9g} {hi[k]:.9g} {ax}lo {ax}hi\n")
-        f.write("\nAtoms\n\n")
-        for i in range(n):
-            f.write(f"{i + 1} 1 {2.0 * r[i]:.17g} {a.density:.9g} {x[i, 0]:.17g} {x[i, 1]:.17g} {x[i, 2]:.17g}\n")
-        f.write("\nVelocities\n\n")
-        for i in range(n):
-            f.write(f"{i + 1} {v[i, 0]:.17g} {v[i, 1]:.17g} {v[i, 2]:.17g} {w[i, 0]:.17g} {w[i, 1]:.17g} {w[i, 2]:.17g}\n")
+    lammps_data.write_data(a.out, f"granutherm filled state {fpath} (step {step}, t = {time:.9g} s, {n} spheres)", lo,
+                           hi, r, a.density, x, v, w)
     turns = a.rpm / 60.0 * time
     phase = 360.0 * (turns - np.floor(turns))
     if a.phase_file:
