@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `granutherm run CASE.yaml [-o OUT] [-j THREADS] [--restart CHECKPOINT] [--set key=value ...]`
+// `granutherm run CASE.yaml [-o OUT] [-j THREADS] [--restart CHECKPOINT | --start-from CHECKPOINT]
+// [--set key=value ...]`
 #include "commands.hpp"
 #include "run_case.hpp"
 
@@ -16,6 +17,12 @@ void register_run(CLI::App& app, Action& action) {
   cmd->add_option("--restart", opt->restart,
                   "continue the run of this checkpoint (OUT/checkpoint.bin of a feed_run case; same case, "
                   "feed_run.duration may be longer; docs/restart.md)");
+  cmd->add_option(
+         "--start-from", opt->start_from,
+         "warm start: begin from the granules of this checkpoint of another run of the same machine, "
+         "at this case's operating point (speed, back pressure, frictions, heat; docs/restart.md#warm-"
+         "start)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--set", opt->sets, "override a key: --set key.path=value (same validation)");
   cmd->add_flag("-q,--quiet", opt->quiet, "no progress lines");
   cmd->callback([&action, opt] {

@@ -123,6 +123,39 @@ void print_pinches(const io::Json& p) {
   fmt::print("    most along the axis      {}\n", where);
 }
 
+// " +- se" of an answer whose standard error the summary has (feed runs: revolutions as batch means)
+std::string pm(const io::Json& s, const char* key) {
+  return s.contains(key) ? fmt::format(" +- {:.2g}", s.at(key).as_double()) : std::string();
+}
+
+// Whether the window was at steady state, in words: reached, or why not (the failing criteria).
+void print_stationarity(const io::Json& b) {
+  const bool ok = b.at("stationary").as_bool();
+  const long long n = b.at("revolutions_in_window").as_int();
+  std::string failing;
+  for (const auto& k : b.at("criteria").as_array())
+    if (!k.at("pass").as_bool())
+      failing += fmt::format("{}{} {} > {:.3g}", failing.empty() ? "" : ", ", k.at("name").as_string(),
+                             k.at("value").is_string() ? k.at("value").as_string()
+                                                       : fmt::format("{:.3g}", k.at("value").as_double()),
+                             k.at("limit").as_double());
+  if (n < b.at("revolutions_needed").as_int())
+    failing += fmt::format("{}{} whole revolutions in the window, {} needed", failing.empty() ? "" : ", ", n,
+                           b.at("revolutions_needed").as_int());
+  const std::string ended = b.at("ended_by").as_string();
+  if (ok)
+    fmt::print("  steady state              reached: steady and precise over the window's {} revolutions{}\n",
+               n, ended == "stationary" ? " (the run stopped there)" : "");
+  else if (ended == "limit")
+    fmt::print(
+        "  steady state              NOT REACHED: the run ended at its limit ({:.4g} s) before its "
+        "answers were steady and precise; failing: {}\n",
+        b.at("limit_s").as_double(), failing);
+  else
+    fmt::print("  steady state              NOT REACHED in the window ({} whole revolutions); failing: {}\n",
+               n, failing);
+}
+
 void print_answers(const io::Json& s) {
   fmt::print("\nanswers ({:.4g} s simulated, {} granules, {} threads, wall time {:.1f} s)\n",
              s.at("simulated_time_s").as_double(), s.at("granules").at("count").as_int(),
@@ -148,17 +181,27 @@ void print_answers(const io::Json& s) {
                s.at("back_pressure_bar").as_double());
     fmt::print("  measurement window        {:.4g} s from t = {:.4g} s ({} contact samples)\n",
                f.at("window_s").as_double(), f.at("measure_after_s").as_double(), f.at("samples").as_int());
+    if (s.contains("stationarity")) print_stationarity(s.at("stationarity"));
+    const auto& rt = f.at("residence_time");
     fmt::print(
-        "  throughput                {:.4g} kg/h ({}: first half {:.4g}, second half {:.4g} +- {:.2g} "
+        "  outlet mass fed by hopper {:.0f} % of the window's outflow{} (the rest: the initial fill)\n",
+        100.0 * rt.at("window_outlet_mass_share_hopper_fed").as_double(),
+        rt.contains("window_hopper_fed_mass_mean_s")
+            ? fmt::format(", mean residence {:.3g} s", rt.at("window_hopper_fed_mass_mean_s").as_double())
+            : std::string());
+    fmt::print(
+        "  throughput                {:.4g}{} kg/h ({}: first half {:.4g}, second half {:.4g} +- {:.2g} "
         "kg/h)\n",
-        s.at("throughput_kg_per_h").as_double(),
+        s.at("throughput_kg_per_h").as_double(), pm(s, "throughput_std_error_kg_per_h"),
         st.at("stationary").as_bool() ? "stationary" : "NOT stationary", st.at("first_half").as_double(),
         st.at("second_half").as_double(), st.at("difference_std_error").as_double());
-    fmt::print("  screw torque              {:.4g} N m (drive power from torque {:.4g} W)\n",
-               s.at("torque_Nm").as_double(), s.at("drive_power_from_torque_W").as_double());
+    fmt::print("  screw torque              {:.4g}{} N m (drive power from torque {:.4g} W)\n",
+               s.at("torque_Nm").as_double(), pm(s, "torque_std_error_Nm"),
+               s.at("drive_power_from_torque_W").as_double());
     if (s.contains("specific_drive_power_J_per_g"))
-      fmt::print("  specific drive power      {:.4g} J/g\n",
-                 s.at("specific_drive_power_J_per_g").as_double());
+      fmt::print("  specific drive power      {:.4g}{} J/g\n",
+                 s.at("specific_drive_power_J_per_g").as_double(),
+                 pm(s, "specific_drive_power_std_error_J_per_g"));
     else
       fmt::print("  specific drive power      - ({})\n", s.at("specific_drive_power_note").as_string());
     if (f.contains("outlet_plate_force_mean_N"))
@@ -188,7 +231,8 @@ void print_answers(const io::Json& s) {
         fmt::print("  block flow (Darnell-Mol)  {}\n", b.at("message").as_string());
     }
   }
-  fmt::print("  drive power               {:.4g} W\n", s.at("drive_power_W").as_double());
+  fmt::print("  drive power               {:.4g}{} W\n", s.at("drive_power_W").as_double(),
+             pm(s, "drive_power_std_error_W"));
   if (s.contains("heat") && s.contains("heat_mode")) print_feed_heat(s);
   if (s.contains("heat") && !s.contains("heat_mode")) {
     const auto& h = s.at("heat");
@@ -241,6 +285,19 @@ int run_case(const RunOptions& opt) {
   if (!opt.restart.empty() && !feed)
     throw ConfigError(opt.case_file, 0, 0, "--restart", opt.restart.string(),
                       "restart is for feed_run cases; a shear-bed run starts afresh (docs/restart.md)");
+  if (!opt.start_from.empty()) {
+    if (!feed)
+      throw ConfigError(opt.case_file, 0, 0, "--start-from", opt.start_from.string(),
+                        "a warm start is for feed_run cases (docs/restart.md#warm-start)");
+    if (!opt.restart.empty())
+      throw ConfigError(opt.case_file, 0, 0, "--start-from", opt.start_from.string(),
+                        "either --restart (continue a run) or --start-from (a new run from another's state)");
+    std::error_code ec;
+    if (std::filesystem::equivalent(opt.start_from, feed::feed_checkpoint_path(opt.out_dir), ec))
+      throw ConfigError(opt.case_file, 0, 0, "--start-from", opt.start_from.string(),
+                        "the checkpoint of another output folder: this run's own checkpoint.bin is replaced "
+                        "as it runs (choose another -o)");
+  }
 
   // 2. Threads and signals.
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
@@ -268,8 +325,9 @@ int run_case(const RunOptions& opt) {
                     c.si("output.thermo_interval"));
   io::Json result;
   try {
-    result = feed ? feed::run_feed_section(c, out, opt.quiet ? nullptr : &progress, nullptr,
-                                           feed::FeedCheckpoints{.restart_from = opt.restart})
+    result = feed ? feed::run_feed_section(
+                        c, out, opt.quiet ? nullptr : &progress, nullptr,
+                        feed::FeedCheckpoints{.restart_from = opt.restart, .start_from = opt.start_from})
                   : shear_bed::run_shear_bed(c, out, opt.quiet ? nullptr : &progress);
   } catch (const Interrupted&) {
     out.close();

@@ -13,11 +13,12 @@ namespace gt::app {
 struct RunOptions {
   std::string case_file;
   std::filesystem::path out_dir = "out";
-  int threads = 0;                ///< 0: OpenMP's default (all cores)
-  std::vector<std::string> sets;  ///< --set key.path=value
-  std::filesystem::path restart;  ///< --restart CHECKPOINT (feed_run cases; empty: a fresh run)
-  std::string version;            ///< "0.1.0+abc123", for the outputs
-  bool quiet = false;             ///< no progress lines
+  int threads = 0;                   ///< 0: OpenMP's default (all cores)
+  std::vector<std::string> sets;     ///< --set key.path=value
+  std::filesystem::path restart;     ///< --restart CHECKPOINT (feed_run cases; empty: a fresh run)
+  std::filesystem::path start_from;  ///< --start-from CHECKPOINT: a warm start (feed_run cases)
+  std::string version;               ///< "0.1.0+abc123", for the outputs
+  bool quiet = false;                ///< no progress lines
 };
 
 /// Runs the case; returns the process exit code. Bad input throws gt::ConfigError (exit 2 in the CLI).

@@ -4,7 +4,7 @@
 # checkpoint and the run loop; and the block-flow (solid-plug) baseline beside it (blockflow/).
 add_subdirectory(blockflow)
 add_subdirectory(geometry)
-add_library(granutherm_feed src/screw_walls.cpp src/outlet_zone.cpp src/barrel_mesh.cpp src/from_case.cpp src/run.cpp src/checkpoint.cpp src/insertion.cpp src/segments.cpp
+add_library(granutherm_feed src/screw_walls.cpp src/outlet_zone.cpp src/barrel_mesh.cpp src/from_case.cpp src/run.cpp src/run_loop.cpp src/stationarity.cpp src/stationarity_json.cpp src/checkpoint.cpp src/insertion.cpp src/segments.cpp
                             src/answers.cpp)
 target_include_directories(granutherm_feed PUBLIC include)
 target_link_libraries(granutherm_feed PUBLIC granutherm_coupling granutherm_blockflow granutherm_screw_geometry

@@ -83,12 +83,45 @@ std::shared_ptr<Schema> hopper_section() {
   return s;
 }
 
+std::shared_ptr<Schema> stationarity_section() {
+  auto s = std::make_shared<Schema>(
+      "When a feed run is at steady state and its answers precise, judged over whole screw revolutions "
+      "(docs/feed-section.md#run-until-stationary): mass balance, no trend, standard errors within target");
+  s->integer("revolutions", closed(3, 1000),
+             "the moving window of whole revolutions that must be steady before the measurement window opens "
+             "(until: stationary), and the least length of the measurement window")
+      .defaults_to("4");
+  s->number("holdup_change", open_closed(0.0, 1.0),
+            "steady: the granule mass in the machine changes over the window by at most this share of the "
+            "mass that left in it")
+      .defaults_to("0.05");
+  s->number("holdup_change_per_revolution", open_closed(0.0, 1.0),
+            "steady: and by at most this share of the mean hold-up per revolution")
+      .defaults_to("0.01");
+  s->number("throughput_std_error", open_closed(0.0, 1.0),
+            "precise: the standard error of the window's throughput, relative to it (revolutions as batch "
+            "means)")
+      .defaults_to("0.03");
+  s->number("drive_power_std_error", open_closed(0.0, 1.0),
+            "precise: the standard error of the window's drive power, relative to it")
+      .defaults_to("0.03");
+  return s;
+}
+
 std::shared_ptr<Schema> feed_run_section() {
   auto s = std::make_shared<Schema>(
       "Simulating the feed section (`granutherm run`): how long, how it starts, what is measured when.");
-  s->quantity("duration", u::kTime, positive(), "s", "simulated time");
+  s->choice("until", {"duration", "stationary"},
+            "duration: run for `duration`, measure from `measure_after`; stationary: open the measurement "
+            "window once the last `stationarity.revolutions` revolutions are steady (not before "
+            "`measure_after`), stop once the window is steady and precise, `duration` being the limit")
+      .defaults_to("duration");
+  s->quantity("duration", u::kTime, positive(), "s",
+              "simulated time (until: stationary, the limit: the run stops there, steady or not)");
   s->quantity("measure_after", u::kTime, non_negative(), "s",
-              "start of the measurement window (discard the start-up before it)");
+              "start of the measurement window (discard the start-up before it); until: stationary, the "
+              "earliest start, and the phase of the revolutions the run is judged by");
+  s->section("stationarity", stationarity_section(), "steady state and precision").defaults_to("{}");
   s->choice("initial_fill", {"empty", "channel"},
             "empty: the hopper fills the channel; channel: the channel starts filled (loose lattice, solid "
             "fraction about 0.3) to skip the filling transient");

@@ -86,6 +86,11 @@ Vec3 read3(ckpt::Reader& r, const char* field) {
 // Comparison of the checkpoint's case with the restoring System's.
 struct SameCase {
   ckpt::Reader& r;
+  bool operating_point = false;  // Restore::operating_point: the operating point's values are not compared
+  void f64_unless_operating_point(const std::string& field, double here) const {
+    if (!operating_point) return f64(field, here);
+    r.pod<double>(field.c_str());
+  }
   [[noreturn]] void differ(const std::string& field, const std::string& ck, const std::string& here) const {
     r.fail("from a different case: " + field + " is " + ck + " in the checkpoint, " + here + " here");
   }
@@ -236,9 +241,10 @@ void System::save_checkpoint(std::ostream& out) const {
   w.finish("System::save_checkpoint");
 }
 
-void System::restore_checkpoint(std::istream& in) {
+void System::restore_checkpoint(std::istream& in, Restore how) {
   ckpt::Reader r(in, kMagic, kVersion, "System checkpoint");
-  const SameCase same{r};
+  const bool keep_operating_point = how == Restore::operating_point;
+  const SameCase same{r, keep_operating_point};
   const int nm = mats_.size(), nw = num_walls();
 
   r.tag("SIZE");
@@ -268,7 +274,7 @@ void System::restore_checkpoint(std::istream& in) {
   for (int k = 0; k < 3; ++k)
     same.boolean("config.box.periodic[" + std::to_string(k) + "]", cfg_.box.periodic[k]);
   same.vec3("config.gravity", cfg_.gravity);
-  same.f64("config.dt", cfg_.dt);
+  same.f64_unless_operating_point("config.dt", cfg_.dt);
   same.i64("config.model.normal", static_cast<int>(cfg_.model.normal));
   same.i64("config.model.tangential", static_cast<int>(cfg_.model.tangential));
   same.f64("config.model.kappa", cfg_.model.kappa);
@@ -288,8 +294,9 @@ void System::restore_checkpoint(std::istream& in) {
     for (int b = 0; b < nm; ++b) {
       const PairProperties& pp = mats_.pair(a, b);
       const std::string f = "pair(" + std::to_string(a) + ", " + std::to_string(b) + ").";
-      same.f64(f + "restitution", pp.restitution), same.f64(f + "friction", pp.friction);
-      same.f64(f + "rolling_friction", pp.rolling_friction);
+      same.f64_unless_operating_point(f + "restitution", pp.restitution);
+      same.f64_unless_operating_point(f + "friction", pp.friction);
+      same.f64_unless_operating_point(f + "rolling_friction", pp.rolling_friction);
     }
   if (analytic_) {
     const auto params = analytic_->parameters();
@@ -297,7 +304,7 @@ void System::restore_checkpoint(std::istream& in) {
       r.fail("from a different case: the analytic walls have another number of parameters");
     for (const auto& [name, v] : params) {
       same.str("analytic walls' parameter name", name);
-      same.f64(name, v);
+      same.f64_unless_operating_point(name, v);
     }
     std::vector<int> ck_walls;
     r.vec(ck_walls, "analytic walls' partner walls");
@@ -365,6 +372,7 @@ void System::restore_checkpoint(std::istream& in) {
 
   r.tag("WALL");
   for (Wall& W : t.walls_) {
+    const Wall fresh = W;
     W.point = read3(r, "wall.point"), W.normal = read3(r, "wall.normal"),
     W.radius = r.pod<double>("wall.radius");
     W.velocity = read3(r, "wall.velocity"), W.omega = read3(r, "wall.omega");
@@ -374,6 +382,12 @@ void System::restore_checkpoint(std::istream& in) {
     W.servo_offset_min = r.pod<double>("wall.servo_offset_min");
     W.servo_offset_max = r.pod<double>("wall.servo_offset_max");
     W.mask.max_z = r.pod<double>("wall.mask.max_z");
+    if (keep_operating_point) {  // a warm start: this System's motion and servo settings
+      W.velocity = fresh.velocity, W.omega = fresh.omega, W.servo = fresh.servo;
+      W.servo_target_force = fresh.servo_target_force, W.servo_vmax = fresh.servo_vmax;
+      W.servo_kp = fresh.servo_kp;
+      W.servo_offset_min = fresh.servo_offset_min, W.servo_offset_max = fresh.servo_offset_max;
+    }
   }
   const auto nwu = static_cast<size_t>(nw);
   r.vec(t.wall_point_at_rebuild_, "wall_point_at_rebuild", nwu);

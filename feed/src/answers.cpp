@@ -73,13 +73,30 @@ io::Json torque_stationarity(const FeedAnswerSetup& setup, const FeedState& st) 
   return stationarity_json(stationarity(r));
 }
 
-io::Json residence_time(const std::vector<Departure>& departed) {
+// The halves test over the window's revolutions (until: stationary, whose window is not known in advance).
+io::Json revolution_halves(const FeedState& st, bool torque) {
+  std::vector<double> r;
+  for (size_t k = static_cast<size_t>(std::max<long long>(st.window_rev, 0)); k < st.revolutions.size(); ++k)
+    r.push_back(torque ? st.revolutions[k].torque : st.revolutions[k].throughput() * 3600.0);
+  return stationarity_json(stationarity(r));
+}
+
+// The residence times of the granules the hopper fed during the run, and the share of the window's outlet
+// mass they are (the rest is the initial fill being pushed out).
+io::Json residence_time(const FeedState& st) {
   std::vector<double> rt;
-  for (const Departure& d : departed)
+  double fed = 0.0, all = 0.0, fed_rt = 0.0;
+  for (const Departure& d : st.departed) {
     if (!d.prefilled) rt.push_back(d.time_s - d.entered_s);
+    if (!st.measuring || d.time_s < st.t_start) continue;
+    all += d.mass_kg;
+    if (!d.prefilled) fed += d.mass_kg, fed_rt += d.mass_kg * (d.time_s - d.entered_s);
+  }
   io::Json r = io::Json::object();
   r["granules"] = static_cast<std::int64_t>(rt.size());
   r["note"] = "granules inserted by the hopper during the run (the initial fill is left out)";
+  r["window_outlet_mass_share_hopper_fed"] = all > 0.0 ? fed / all : 0.0;
+  if (fed > 0.0) r["window_hopper_fed_mass_mean_s"] = fed_rt / fed;
   if (!rt.empty()) {
     double mean = 0.0;
     for (double x : rt) mean += x / static_cast<double>(rt.size());
@@ -217,7 +234,7 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   io::Json granules = io::Json::object();
   granules["count"] = static_cast<std::int64_t>(granules_in(sys));
   granules["inserted"] = static_cast<std::int64_t>(st.inserted);
-  granules["initial_fill"] = static_cast<std::int64_t>(st.prefilled / setup.spheres_per_granule);
+  granules["initial_fill"] = static_cast<std::int64_t>(st.fill_granules);
   granules["left"] = static_cast<std::int64_t>(st.left_total);
   granules["shape"] = std::string(setup.shape);
   if (setup.spheres_per_granule > 1)
@@ -250,11 +267,14 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   s["energy_ledger_J"] = ledger_j;
 
   io::Json feed = io::Json::object();
+  if (st.t_origin > 0.0) feed["warm_start_from_s"] = st.t_origin;  // the start state's simulated time
   feed["window_s"] = window;
   feed["measure_after_s"] = st.t_start;
   feed["samples"] = static_cast<std::int64_t>(st.samples);
-  feed["throughput_stationarity_kg_per_h"] = throughput_stationarity(setup, st, window);
-  feed["torque_stationarity_Nm"] = torque_stationarity(setup, st);
+  feed["throughput_stationarity_kg_per_h"] =
+      setup.until_stationary ? revolution_halves(st, false) : throughput_stationarity(setup, st, window);
+  feed["torque_stationarity_Nm"] =
+      setup.until_stationary ? revolution_halves(st, true) : torque_stationarity(setup, st);
   const double steps = st.torque_steps ? static_cast<double>(st.torque_steps) : 1.0;
   feed["back_pressure_by"] = plate ? "plate" : "zone";
   if (plate) {  // the force of the granules on the plate, the pressure it means, the plate's opening
@@ -280,10 +300,11 @@ io::Json feed_answers(const config::ResolvedCase& c, const FeedAnswerSetup& setu
   feed["screw_missed_contacts"] = static_cast<std::int64_t>(sys.analytic_missed_contacts());
   // overlaps that did not stop the run but lie beyond the contact law's small-strain basis (whole run)
   feed["pinches"] = pinches_json(sys);
-  feed["residence_time"] = residence_time(st.departed);
+  feed["residence_time"] = residence_time(st);
   feed["segments"] = segments_json(setup.segments, st, window, ns, setup.plate_wall >= 0);
   s["feed_section"] = feed;
 
+  add_stationarity(s, setup, st);
   if (c.has_section("block_flow")) s["block_flow"] = block_flow(c, setup.geometry, p_back);
   if (heat) {
     FeedRunFacts f{.window_s = window,

@@ -36,7 +36,7 @@ namespace {
 // The ledger is written field by field: a member added to it must be added here too.
 static_assert(sizeof(dem::EnergyLedger) == 8 * sizeof(double) + 2 * sizeof(std::vector<double>),
               "EnergyLedger changed: update write_ledger/read_ledger");
-static_assert(sizeof(FeedState) == 488, "FeedState changed: update write_state/read_state and kFeedVersion");
+static_assert(sizeof(FeedState) == 640, "FeedState changed: update write_state/read_state and kFeedVersion");
 
 // The feed checkpoint file (docs/restart.md), a sequence of parts, each in the format of
 // common/checkpoint_io.hpp (its magic, u32 version, u32 byte-order mark, its fields, u64 FNV-1a hash of the
@@ -46,8 +46,10 @@ static_assert(sizeof(FeedState) == 488, "FeedState changed: update write_state/r
 // bytes in machine order (doubles bit-exact).
 constexpr char kFeedMagic[9] = "GTFEEDCK";
 constexpr char kStateMagic[9] = "GTFEEDST";
-constexpr uint32_t kFeedVersion = 5;  // 3: the heat window's end, the FeedHeat part; 4: the outlet plate;
-                                      // 5: common/checkpoint_io.hpp parts (the FeedState's own header)
+constexpr uint32_t kFeedVersion = 6;  // 3: the heat window's end, the FeedHeat part; 4: the outlet plate;
+                                      // 5: common/checkpoint_io.hpp parts (the FeedState's own header);
+                                      // 6: the revolutions (feed_run.until: stationary), the
+                                      // warm start's time origin and screw phase
 
 void write_ledger(ckpt::Writer& w, const dem::EnergyLedger& l) {
   w.pod(l.kinetic), w.pod(l.rotational), w.pod(l.potential), w.pod(l.elastic), w.pod(l.initial_total);
@@ -88,6 +90,17 @@ void write_state(std::ostream& o, const FeedState& s) {
   w.pod(s.torque_sum), w.pod(s.zone_force_sum), w.pod(s.torque_steps), w.pod(s.mass_left_window);
   w.pod(s.particle_steps);
   w.pod(s.plate_gap_sum), w.pod(s.plate_gap_max), w.pod(s.plate_closed_steps), w.pod(s.spin_sum);
+  w.count(s.revolutions.size());
+  for (const Revolution& r : s.revolutions) {
+    w.pod(r.t_start), w.pod(r.t_end), w.pod(r.mass_out), w.pod(r.holdup_start), w.pod(r.holdup_end);
+    w.pod(r.torque), w.pod(r.drive_work), w.pod(r.outlet_force), w.pod(r.plate_opening);
+  }
+  w.pod(s.next_rev), w.pod(s.rev_start), w.pod(s.rev_mass_out), w.pod(s.rev_holdup_start);
+  w.pod(s.rev_drive_start), w.pod(s.rev_torque_sum), w.pod(s.rev_force_sum), w.pod(s.rev_gap_sum);
+  w.pod(s.rev_steps);
+  w.boolean(s.open_due), w.boolean(s.reached);
+  w.pod(s.window_rev), w.pod(s.opened_by);
+  w.pod(s.t_origin), w.pod(s.screw_omega), w.pod(s.screw_phase_offset), w.pod(s.fill_granules);
   w.finish("feed checkpoint");
 }
 
@@ -126,33 +139,80 @@ FeedState read_state(std::istream& in) {
   s.plate_gap_sum = r.pod<double>("plate_gap_sum"), s.plate_gap_max = r.pod<double>("plate_gap_max");
   s.plate_closed_steps = r.pod<long long>("plate_closed_steps");
   s.spin_sum = r.pod<double>("spin_sum");
+  const uint64_t nr = r.count("revolutions");
+  for (uint64_t k = 0; k < nr; ++k) {  // a corrupted count ends at the end of the data (truncated)
+    Revolution v;
+    v.t_start = r.pod<double>("revolution"), v.t_end = r.pod<double>("revolution");
+    v.mass_out = r.pod<double>("revolution"), v.holdup_start = r.pod<double>("revolution");
+    v.holdup_end = r.pod<double>("revolution"), v.torque = r.pod<double>("revolution");
+    v.drive_work = r.pod<double>("revolution"), v.outlet_force = r.pod<double>("revolution");
+    v.plate_opening = r.pod<double>("revolution");
+    s.revolutions.push_back(v);
+  }
+  s.next_rev = r.pod<long long>("next_rev"), s.rev_start = r.pod<double>("revolution sums");
+  s.rev_mass_out = r.pod<double>("revolution sums"), s.rev_holdup_start = r.pod<double>("revolution sums");
+  s.rev_drive_start = r.pod<double>("revolution sums"), s.rev_torque_sum = r.pod<double>("revolution sums");
+  s.rev_force_sum = r.pod<double>("revolution sums"), s.rev_gap_sum = r.pod<double>("revolution sums");
+  s.rev_steps = r.pod<long long>("revolution sums");
+  s.open_due = r.boolean("open_due"), s.reached = r.boolean("reached");
+  s.window_rev = r.pod<long long>("window_rev"), s.opened_by = r.pod<int>("opened_by");
+  s.t_origin = r.pod<double>("t_origin"), s.screw_omega = r.pod<double>("screw_omega");
+  s.screw_phase_offset = r.pod<double>("screw_phase_offset");
+  s.fill_granules = r.pod<long long>("fill_granules");
   r.finish();
   return s;
 }
 
 // The case's keys that a restart may change, because they change no state: the run's end, how often
-// checkpoints, frames, time-series rows and progress lines are written, and the guards (what stops the run,
-// what counts as a pinch: dem/guards.hpp). Every other key must be the same as in the checkpoint.
-constexpr std::array<std::string_view, 8> kRestartMayChange = {"feed_run.duration",
-                                                               "numerics.checkpoint_interval",
-                                                               "output.thermo_interval",
-                                                               "output.frame_interval",
-                                                               "output.timeseries_interval",
-                                                               "numerics.dem.max_overlap_fraction",
-                                                               "numerics.dem.pinch_overlap_fraction",
-                                                               "numerics.dem.max_energy_error"};
+// checkpoints, frames, time-series rows and progress lines are written, the guards (what stops the run,
+// what counts as a pinch: dem/guards.hpp), and when the run is stationary (feed_run.until, stationarity).
+// Every other key must be the same as in the checkpoint.
+constexpr std::array<std::string_view, 14> kRestartMayChange = {
+    "feed_run.duration",
+    "feed_run.until",
+    "feed_run.stationarity.revolutions",
+    "feed_run.stationarity.holdup_change",
+    "feed_run.stationarity.holdup_change_per_revolution",
+    "feed_run.stationarity.throughput_std_error",
+    "feed_run.stationarity.drive_power_std_error",
+    "numerics.checkpoint_interval",
+    "output.thermo_interval",
+    "output.frame_interval",
+    "output.timeseries_interval",
+    "numerics.dem.max_overlap_fraction",
+    "numerics.dem.pinch_overlap_fraction",
+    "numerics.dem.max_energy_error"};
 
 bool restart_may_change(const std::string& path) {
   return std::find(kRestartMayChange.begin(), kRestartMayChange.end(), path) != kRestartMayChange.end();
 }
 
+// The case's keys that a warm start (--start-from) may change besides those: the operating point (screw
+// speed, back pressure, the pairs' frictions and restitution), heat, what is run and written, the DoE's
+// and the baseline's settings. The machine (geometry, outlet kind, granules, materials, contact law,
+// hopper) must be the same.
+bool warm_start_may_change(const std::string& path) {
+  auto starts = [&](std::string_view p) { return path.rfind(p, 0) == 0; };
+  if (restart_may_change(path)) return true;
+  if (path == "screw.speed" || path == "outlet.back_pressure" || path == "outlet.zone_force") return true;
+  if (starts("interactions[")) return path.size() < 8 || path.substr(path.size() - 8) != ".between";
+  if (path.find(".thermal") != std::string::npos) return true;  // materials' thermal properties
+  for (std::string_view p : {"heat", "feed_run.", "output.", "case.", "block_flow.", "numerics.seed",
+                             "numerics.feed.pressure_ramp_time", "numerics.feed.sample_interval",
+                             "numerics.feed.stationarity_bins", "numerics.feed.segments_per_lead",
+                             "numerics.feed.zone_release_speed", "numerics.feed.zone_full_solid_fraction"})
+    if (starts(p)) return true;
+  return false;
+}
+
 struct KeyValue {
   std::string path, canonical, text;
 };
-std::vector<KeyValue> case_fingerprint(const config::ResolvedCase& c) {
+std::vector<KeyValue> case_fingerprint(const config::ResolvedCase& c,
+                                       bool (*may_change)(const std::string&) = restart_may_change) {
   std::vector<KeyValue> v;
   for (const auto& [path, e] : c.entries()) {
-    if (restart_may_change(path)) continue;
+    if (may_change(path)) continue;
     std::string canon;
     switch (e.kind) {
       case config::Kind::kQuantity:
@@ -201,12 +261,20 @@ FeedHeader read_header(std::istream& in) {
 }
 
 // The first key in which the checkpoint's case and this one differ, as a ConfigError.
-void check_same_case(const config::ResolvedCase& c, const std::vector<KeyValue>& saved,
-                     const std::filesystem::path& path) {
-  const std::vector<KeyValue> here = case_fingerprint(c);
-  const std::string rule = "the same case as the run of the checkpoint " + path.string() +
-                           " (a restart may change only " +
-                           fmt::format("{}", fmt::join(kRestartMayChange, ", ")) + ")";
+void check_same_case(const config::ResolvedCase& c, std::vector<KeyValue> saved,
+                     const std::filesystem::path& path, bool warm = false) {
+  const std::vector<KeyValue> here = case_fingerprint(c, warm ? warm_start_may_change : restart_may_change);
+  if (warm)
+    saved.erase(std::remove_if(saved.begin(), saved.end(),
+                               [](const KeyValue& k) { return warm_start_may_change(k.path); }),
+                saved.end());
+  const std::string rule =
+      warm ? "the same machine as the run of the checkpoint " + path.string() +
+                 " (a warm start may change the operating point: screw.speed, outlet.back_pressure, "
+                 "outlet.zone_force, the interactions' values, heat, feed_run, output and the keys a restart "
+                 "may change; docs/restart.md#warm-start)"
+           : "the same case as the run of the checkpoint " + path.string() + " (a restart may change only " +
+                 fmt::format("{}", fmt::join(kRestartMayChange, ", ")) + ")";
   size_t a = 0, b = 0;
   while (a < saved.size() || b < here.size()) {
     if (b == here.size() || (a < saved.size() && saved[a].path < here[b].path))
@@ -251,9 +319,9 @@ void rebin_for_window(FeedState& restored, size_t nbins, double t_measure, doubl
 
 }  // namespace
 
-ConfigError bad_checkpoint(const std::filesystem::path& path, const std::string& why) {
+ConfigError bad_checkpoint(const std::filesystem::path& path, const std::string& why, const char* option) {
   return ConfigError(
-      path.string(), 0, 0, "--restart", path.string(),
+      path.string(), 0, 0, option, path.string(),
       "a checkpoint.bin written by `granutherm run` of a feed_run case with this build (" + why + ")");
 }
 
@@ -295,7 +363,7 @@ void write_feed_checkpoint(const std::filesystem::path& file, const config::Reso
 FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& from, const config::ResolvedCase& c,
                                     const dem::System& fresh, const dem::NormalSampler& sizes,
                                     const dem::NormalSampler& places, const FeedState& fresh_state,
-                                    double t_measure, double t_end, FeedHeat* heat) {
+                                    double measure_after, double duration, FeedHeat* heat) {
   FeedHeader h;
   FeedCheckpoint k{.sys = std::nullopt, .sizes = sizes, .places = places, .state = {}};
   FeedState& restored = k.state;
@@ -321,7 +389,32 @@ FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& from, const con
   if (restored.seg_diss.size() != fresh_state.seg_diss.size() || restored.bin_torque.size() != nbins ||
       restored.bin_steps.size() != nbins || restored.entered.size() != static_cast<size_t>(restored.next_id))
     throw bad_checkpoint(from, "its scenario state does not fit this case");
-  rebin_for_window(restored, nbins, t_measure, t_end);
+  rebin_for_window(restored, nbins, restored.t_origin + measure_after, restored.t_origin + duration);
+  return k;
+}
+
+FeedCheckpoint read_warm_start(const std::filesystem::path& from, const config::ResolvedCase& c,
+                               const dem::System& fresh, const dem::NormalSampler& sizes,
+                               const dem::NormalSampler& places) {
+  FeedHeader h;
+  FeedCheckpoint k{.sys = std::nullopt, .sizes = sizes, .places = places, .state = {}};
+  try {
+    read_checkpoint_file(from, [&](std::istream& in) {
+      h = read_header(in);
+      check_same_case(c, h.fingerprint, from, true);
+      k.sys.emplace(fresh);
+      k.sys->restore_checkpoint(in, dem::System::Restore::operating_point);
+      k.sizes.restore_checkpoint(in);
+      k.places.restore_checkpoint(in);
+      k.state = read_state(in);  // a heat part after it is not read: the warm start's heat starts afresh
+    });
+  } catch (const dem::CheckpointError& e) {
+    throw bad_checkpoint(from, e.what(), "--start-from");
+  } catch (const io::IoError& e) {
+    throw bad_checkpoint(from, e.what(), "--start-from");
+  }
+  if (k.state.entered.size() != static_cast<size_t>(k.state.next_id))
+    throw bad_checkpoint(from, "its scenario state does not fit this case", "--start-from");
   return k;
 }
 

@@ -33,166 +33,20 @@
 // samplers and the FeedState (every loop variable, feed/state.hpp) in OUT/checkpoint.bin, at the top of an
 // iteration every numerics.checkpoint_interval, at the end and on SIGINT/SIGTERM; a restart builds set-up
 // steps 1-5 as a fresh run does, skips the initial fill and the first flood feed, restores the three and
-// continues the loop.
 #include "granutherm/feed/run.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <memory>
 #include <numbers>
-#include <stdexcept>
-#include <utility>
-#include <vector>
 
-#include "granutherm/common/error.hpp"
-#include "granutherm/common/signals.hpp"
-#include "granutherm/coupling/dem_from_case.hpp"
-#include "granutherm/coupling/feed_heat.hpp"
-#include "granutherm/coupling/feed_heat_answers.hpp"
-#include "granutherm/coupling/granule_frames.hpp"
-#include "granutherm/dem/packing.hpp"
-#include "granutherm/dem/system.hpp"
-#include "granutherm/feed/answers.hpp"
-#include "granutherm/feed/barrel_mesh.hpp"
-#include "granutherm/feed/checkpoint.hpp"
-#include "granutherm/feed/from_case.hpp"
-#include "granutherm/feed/insertion.hpp"
-#include "granutherm/feed/outlet_zone.hpp"
-#include "granutherm/feed/screw_geometry.hpp"
-#include "granutherm/feed/screw_walls.hpp"
-#include "granutherm/feed/segments.hpp"
-#include "granutherm/feed/state.hpp"
+#include "feed_section.hpp"
 
 namespace gt::feed {
 
-using namespace gt::coupling;  // the DEM <-> heat layer below: FeedHeat, dem_from_case, granule frames
-
-namespace {
-
-// The feed-section run: the System, the screw and barrel and their walls, the hopper's walls, the outlet
-// (zone or plate), heat, the samplers, the FeedState, the output and the checkpoints. The constructor is the
-// set-up, run() the time loop and the answers (the file comment lists both). The members keep the names the
-// set-up's locals had.
-class FeedSection {
- public:
-  FeedSection(const config::ResolvedCase& c, io::RunOutput& out, Progress* progress, StepBudget* budget,
-              const FeedCheckpoints& checkpoints);
-  FeedSection(const FeedSection&) = delete;  // `source` refers to the samplers and the template
-  FeedSection& operator=(const FeedSection&) = delete;
-  io::Json run();
-
- private:
-  // the set-up, in this order
-  dem::System empty_system();
-  void materials_and_time_step();
-  void read_lengths();
-  void add_screw_and_barrel();
-  void add_hopper();
-  void add_outlet();
-  void set_outlet(double t);
-  void add_heat();
-  void initial_fill();
-  void start_output();
-  void set_clocks();
-  void restart();
-  // the time loop, in this order
-  bool more();
-  void checkpoint_or_stop();
-  void open_window();
-  void write_frame();
-  void remove_departed();
-  void insert();
-  void step();
-  void measure();
-  bool sample();
-  void close_heat_window();
-  void write_series();
-  void report_progress();
-  double finish();
-  io::Json answers(double loop_wall);
-  // what the loop reads and does more than once
-  double drive_torque() const;
-  double plate_push() const { return plate ? sys.wall_force(plate_wall).z : 0.0; }  // granules on it [N]
-  double plate_opening() const { return plate ? sys.wall(plate_wall).point.z - z_seat : 0.0; }
-  double outlet_zone_force() const {
-    return zone ? -zone->applied_force() : 0.0;
-  }  // on its granules, reversed
-  double granules_in_zone() const { return zone ? static_cast<double>(zone->granules()) : 0.0; }
-  double outlet_force() const { return plate ? plate_push() : outlet_zone_force(); }  // [N]
-  double outlet_work() const;
-  std::vector<double> granule_temperatures() const {
-    return heat ? heat->sphere_temperatures(sys) : std::vector<double>{};
-  }
-  void harvest(bool estimate);
-  void save_checkpoint();
-
-  // the run's context
-  const config::ResolvedCase& c;
-  io::RunOutput& out;
-  Progress* progress;
-  StepBudget* budget;
-  const FeedCheckpoints& checkpoints;
-  const bool restarting, write_checkpoints;
-  // 1. the geometry, materials, granule sizes, time step, lengths: everything the System is built from
-  // (empty_system fills them in the System's initializer, so they are declared before it)
-  const FeedGeometry fg;
-  const ScrewBarrelGeometry geo;
-  const bool plate;  // back pressure by the outlet plate, else by the zone
-  DemMaterials mats;
-  int granule_mat = 0;
-  FeedWallMaterials wall_mats;
-  int barrel_mat = 0, screw_mat = 0, end_mat = 0, hopper_mat = 0;
-  dem::ContactModel model;
-  double d_mean = 0.0, d_min = 0.0, d_max = 0.0;
-  // pellets (multi-sphere rigid bodies) or spheres; the smallest sphere sets the clearance check, the time
-  // step and the skin
-  dem::ClumpTemplate tmpl;
-  bool pellets = false;
-  double r_small = 0.0;
-  dem::TimeStepInfo ts;
-  double rho_g = 0.0;
-  ScrewDerived derived{};
-  dem::NormalSampler sizes{0}, places{0};  // seeded by materials_and_time_step
-  GranuleSource source{.sizes = sizes, .places = places};
-  double extent = 0.0;  // d_max, or a pellet's bounding diameter
-  double Rb = 0.0, Rs = 0.0, z_end = 0.0, L_open = 0.0, zone_len = 0.0;
-  double z_out = 0.0;   // zone: the outlet plane, granules (their centres of mass) past it leave; the
-                        // initial fill ends there
-  double z_seat = 0.0;  // plate: its seat, the end of the bore; granules leave between plate and flange
-  double p_back = 0.0;
-  double annulus = 0.0;  // the channel's cross-section (flight subtracted)
-  double groove_depth = 0.0, hopper_h = 0.0, fill_level = 0.0;
-  double half_w = 0.0;  // half the window's chord
-  dem::SystemConfig cfg;
-  dem::System sys;
-  // 2.-5. the walls, the outlet, heat
-  ScrewWalls sw;
-  std::vector<int> hopper_walls;
-  double plate_area = 0.0;  // pi (R_b^2 - R_s^2)
-  double back_force = 0.0;  // the back pressure's force p A [N]: zone p x annulus, plate p x plate_area
-  int plate_wall = -1;
-  std::shared_ptr<OutletZoneForce> zone;  // the back-pressure zone (zone outlet only)
-  double mass_full = 0.0, release = 0.0, ramp = 0.0;
-  std::unique_ptr<FeedHeat> heat;
-  // 6. the flood feed's layer, the loop's clocks and segments, the output's checkpoint file
-  HopperLayer layer;
-  double t_end = 0.0, t_measure = 0.0, frame_dt = 0.0, series_dt = 0.0, sample_dt = 0.0, insert_dt = 0.0;
-  FeedSegments seg;
-  size_t nbins = 0;
-  double window_len = 0.0, checkpoint_dt = 0.0;
-  std::filesystem::path checkpoint_file;
-  FeedState st;
-  // DEM cost: particle-steps (st.particle_steps) and wall time of the loop (of the timed steps for a step
-  // budget)
-  std::chrono::steady_clock::time_point loop_start;
-  long long step0 = 0;
-};
+namespace detail {
 
 FeedSection::FeedSection(const config::ResolvedCase& c, io::RunOutput& out, Progress* progress,
                          StepBudget* budget, const FeedCheckpoints& checkpoints)
@@ -203,6 +57,7 @@ FeedSection::FeedSection(const config::ResolvedCase& c, io::RunOutput& out, Prog
       checkpoints(checkpoints),
       restarting(!checkpoints.restart_from.empty()),
       write_checkpoints(checkpoints.write && !budget),
+      warm(!checkpoints.start_from.empty()),
       fg(read_feed_geometry(c)),
       geo(fg.screw, fg.grooves, fg.hopper, fg.flange),
       plate(fg.plate),
@@ -215,6 +70,7 @@ FeedSection::FeedSection(const config::ResolvedCase& c, io::RunOutput& out, Prog
   start_output();
   set_clocks();
   restart();
+  warm_start();
 }
 
 // 1. The System before its walls: materials, granule sizes, time step, the scenario's lengths, the box.
@@ -285,7 +141,8 @@ void FeedSection::read_lengths() {
 
 // 2. The screw and the barrel as four DEM walls.
 void FeedSection::add_screw_and_barrel() {
-  sw = add_screw_barrel(sys, geo, {barrel_mat, screw_mat, screw_mat, end_mat});
+  screw_provider = std::make_shared<ScrewBarrelWalls>(geo);
+  sw = add_screw_barrel(sys, screw_provider, {barrel_mat, screw_mat, screw_mat, end_mat});
 }
 
 // Drive torque [N m] in the screw's turning sense: the granules' torque on root and flights, reversed.
@@ -378,7 +235,7 @@ void FeedSection::add_heat() {
 // the pressure compacts (fill_channel); then the hopper's first flood feed: granules at rest in a layer under
 // the fill level, wherever they do not overlap.
 void FeedSection::initial_fill() {
-  if (!restarting && c.text("feed_run.initial_fill") == "channel")
+  if (!restarting && !warm && c.text("feed_run.initial_fill") == "channel")
     fill_channel(sys, geo,
                  {.bore_radius = Rb,
                   .root_radius = Rs,
@@ -386,8 +243,9 @@ void FeedSection::initial_fill() {
                   .area = derived.channel_area_m2},
                  source, st, heat.get());
   st.prefilled = st.next_id;
+  st.fill_granules = st.prefilled / source.spheres_per_granule();
   layer = hopper_layer(Rb, fill_level, half_w, L_open, extent);
-  if (!restarting) flood_feed(sys, layer, source, st, heat.get());
+  if (!restarting && !warm) flood_feed(sys, layer, source, st, heat.get());
 }
 
 void FeedSection::start_output() {
@@ -399,6 +257,7 @@ void FeedSection::start_output() {
 // The loop's clocks, its axial segments and stationarity bins, the checkpoint file.
 void FeedSection::set_clocks() {
   t_end = feed_run_duration(c), t_measure = c.si("feed_run.measure_after");
+  st.screw_omega = geo.omega();
   frame_dt = c.si("output.frame_interval"), series_dt = c.si("output.timeseries_interval");
   sample_dt = c.si("numerics.feed.sample_interval");
   insert_dt = c.si("numerics.feed.insertion_interval");
@@ -413,6 +272,17 @@ void FeedSection::set_clocks() {
   st.seg_stress.assign(static_cast<size_t>(seg.count), 0.0),
       st.seg_fill.assign(static_cast<size_t>(seg.count), 0.0);
   st.bin_torque.assign(nbins, 0.0), st.bin_steps.assign(nbins, 0);
+  // whole revolutions, their ends at measure_after + k t_rev (the first from t = 0 is left out when partial)
+  until_stationary = c.text("feed_run.until") == "stationary";
+  criteria = {.revolutions = static_cast<int>(c.integer("feed_run.stationarity.revolutions")),
+              .holdup_change = c.si("feed_run.stationarity.holdup_change"),
+              .holdup_change_per_revolution = c.si("feed_run.stationarity.holdup_change_per_revolution"),
+              .throughput_std_error = c.si("feed_run.stationarity.throughput_std_error"),
+              .drive_power_std_error = c.si("feed_run.stationarity.drive_power_std_error")};
+  t_rev = 2.0 * std::numbers::pi / std::abs(geo.omega());
+  st.next_rev = static_cast<long long>(std::floor(-t_measure / t_rev)) + 1;
+  if (!(revolution_end(st.next_rev) > 0.5 * cfg.dt)) ++st.next_rev;
+  st.rev_holdup_start = holdup_mass();
   st.binned_until = t_end;
   st.next_sample = sample_dt, st.next_insert = insert_dt;
   st.next_heat_window = heat ? heat->interval_s() : 0.0;
@@ -421,14 +291,65 @@ void FeedSection::set_clocks() {
   checkpoint_file = feed_checkpoint_path(out.directory());
 }
 
-// 7. Restart: the checkpoint's System, samplers and FeedState replace the fresh ones.
+// 7. Restart: the checkpoint's System, samplers and FeedState replace the fresh ones (the clocks of a
+// warm-started run count from its origin, the screw turns on with its phase offset).
 void FeedSection::restart() {
   if (!restarting) return;
-  FeedCheckpoint k =
-      read_feed_checkpoint(checkpoints.restart_from, c, sys, sizes, places, st, t_measure, t_end, heat.get());
+  FeedCheckpoint k = read_feed_checkpoint(checkpoints.restart_from, c, sys, sizes, places, st,
+                                          c.si("feed_run.measure_after"), feed_run_duration(c), heat.get());
   sys = std::move(*k.sys);
   sizes = k.sizes, places = k.places;
   st = std::move(k.state);
+  t_end = st.t_origin + feed_run_duration(c), t_measure = st.t_origin + c.si("feed_run.measure_after");
+  window_len = t_end - t_measure;
+  screw_provider->set_phase_offset(st.screw_phase_offset);
+}
+
+// 7. Warm start (docs/restart.md#warm-start): another run's granular state at this case's operating point.
+// The granules in the machine are this run's initial fill, the clocks count from the state's time t0, the
+// screw turns on from where it stood (phase continuous at t0), the outlet pushes with this case's force;
+// heat, if any, starts afresh with every granule at the initial temperature.
+void FeedSection::warm_start() {
+  if (!warm) return;
+  FeedCheckpoint k = read_warm_start(checkpoints.start_from, c, sys, sizes, places);
+  sys = std::move(*k.sys);
+  sizes = k.sizes, places = k.places;
+  const FeedState& old = k.state;
+  const double t0 = sys.time();
+  st.t_origin = t0;
+  st.screw_phase_offset = old.screw_omega * t0 + old.screw_phase_offset - geo.omega() * t0;
+  screw_provider->set_phase_offset(st.screw_phase_offset);
+  st.next_id = old.next_id, st.prefilled = old.next_id, st.inserted = 0;
+  st.entered.assign(static_cast<size_t>(old.next_id), -1.0);
+  st.fill_granules = granules_in(sys);
+  clocks_from(t0);
+  if (heat) {  // every granule in the machine gets its node at the initial temperature
+    const auto& p = sys.particles();
+    for (size_t i = 0; i < p.size(); ++i)
+      if (p.body[i] < 0) heat->add_granule(p.id[i], p.mass[i], false);
+    const dem::RigidBodies& b = sys.bodies();
+    for (int g = 0; g < b.size(); ++g)
+      heat->add_granule(b.first_sphere_id(g), b.mass(g), false, b.sphere_count(g));
+    heat->start_at(t0);
+  }
+  sys.reset_contact_dissipation();  // the old run's, not yet harvested
+  set_outlet(t0 + ramp);            // this case's full force at once
+}
+
+// The loop's clocks from t0 on (a warm start): the window, the limit, the first frame, row, sample,
+// insertion, checkpoint, heat window and revolution.
+void FeedSection::clocks_from(double t0) {
+  t_end = t0 + feed_run_duration(c), t_measure = t0 + c.si("feed_run.measure_after");
+  window_len = t_end - t_measure;
+  st.binned_until = t_end;
+  st.next_frame = t0, st.next_series = t0, st.next_sample = t0 + sample_dt, st.next_insert = t0 + insert_dt;
+  st.next_checkpoint = t0 + checkpoint_dt;
+  st.next_heat_window = heat ? t0 + heat->interval_s() : 0.0;
+  st.next_rev = static_cast<long long>(std::floor((t0 - t_measure) / t_rev)) + 1;
+  if (!(revolution_end(st.next_rev) > t0 + 0.5 * cfg.dt)) ++st.next_rev;
+  st.rev_start = t0, st.rev_holdup_start = holdup_mass();
+  const auto& l = sys.ledger();
+  st.rev_drive_start = l.wall_work.at(sw.screw_root) + l.wall_work.at(sw.screw_flight);
 }
 
 // Checkpoints: the System, the samplers and the FeedState, at the top of an iteration (docs/restart.md).
@@ -444,248 +365,9 @@ void FeedSection::harvest(bool estimate) {
   sys.reset_contact_dissipation();  // also keeps the record of ended contacts short
 }
 
-io::Json FeedSection::run() {
-  loop_start = std::chrono::steady_clock::now();
-  step0 = sys.step_count();
-  while (more()) {
-    // 1. a checkpoint (or the stop on a signal) at the top of an iteration, where a restart continues
-    checkpoint_or_stop();
-    // 2. the measurement window opens at measure_after
-    open_window();
-    // 3. a granule frame
-    write_frame();
-    // 4. granules past the outlet leave, 5. the flood feed: between steps, so that the ledger's state
-    // (updated by the step) and its carried-in/out terms always describe the same granules
-    remove_departed();
-    insert();
-    // 6. one step; the outlet's force ramps up
-    step();
-    // 7. the torque and the outlet every step while measuring, the contacts every sample interval;
-    // 8. a heat window ends at a sample
-    measure();
-    if (sample()) close_heat_window();
-    // 9. the time-series row and the progress line
-    write_series();
-    report_progress();
-  }
-  return answers(finish());
-}
+}  // namespace detail
 
-// Another step: until feed_run.duration, or the step budget's warm-up and timed steps.
-bool FeedSection::more() {
-  if (!budget) return sys.time() < t_end - 0.5 * cfg.dt;
-  const long long done = sys.step_count() - step0;
-  if (done == budget->warmup) {
-    st.particle_steps = 0.0, loop_start = std::chrono::steady_clock::now();
-    if (budget->profile) sys.set_step_profile(budget->profile);
-  }
-  return done < budget->warmup + budget->steps;
-}
-
-// 1. A checkpoint every numerics.checkpoint_interval; on SIGINT/SIGTERM one, then stop.
-void FeedSection::checkpoint_or_stop() {
-  if (stop_requested()) {
-    if (write_checkpoints) save_checkpoint();
-    throw Interrupted();
-  }
-  if (write_checkpoints && checkpoint_dt > 0.0 && sys.step_count() > step0 &&
-      sys.time() >= st.next_checkpoint - 0.5 * cfg.dt) {
-    while (st.next_checkpoint <= sys.time() + 0.5 * cfg.dt) st.next_checkpoint += checkpoint_dt;
-    save_checkpoint();
-  }
-}
-
-// 2. The measurement window opens.
-void FeedSection::open_window() {
-  if (st.measuring || !(sys.time() >= t_measure - 0.5 * cfg.dt)) return;
-  st.measuring = true;
-  st.at_start = sys.ledger();
-  st.t_start = sys.time();
-  if (heat) {  // a coupling window ends where the measurement starts
-    heat->collect(sys);
-    heat->advance(sys, false);
-    heat->start_measuring();
-  }
-  sys.reset_contact_dissipation();
-  st.next_sample = sys.time() + sample_dt;
-}
-
-// 3. A granule frame.
-void FeedSection::write_frame() {
-  if (!(sys.time() >= st.next_frame - 0.5 * cfg.dt)) return;
-  write_granule_frame(out, sys, granule_temperatures());
-  st.next_frame += frame_dt;
-}
-
-// 4. Granules past the outlet leave (logged); every step, so none passes the box's end. Zone: past the
-// outlet plane. Plate: a centre beyond the seat and outside the bore radius, i.e. half way out through
-// the gap between plate and flange (a pellet when any of its spheres is), before any sphere centre can
-// leave the bore's radius (where the hopper's walls would act).
-void FeedSection::remove_departed() {
-  const auto& p = sys.particles();
-  const double t = sys.time();
-  const double leave_at = z_out;
-  const double Rb2 = Rb * Rb;
-  auto gone = [&](const dem::Vec3& x) {
-    return plate ? x.z > z_seat && x.x * x.x + x.y * x.y >= Rb2 : x.z >= leave_at;
-  };
-  const dem::RigidBodies& bodies = sys.bodies();
-  std::vector<char> body_gone(static_cast<size_t>(bodies.size()), 0);
-  if (plate) {  // by any of its spheres
-    for (size_t i = 0; i < p.size(); ++i)
-      if (p.body[i] >= 0 && gone(p.x[i])) body_gone[static_cast<size_t>(p.body[i])] = 1;
-  } else {  // by its centre of mass
-    for (int b = 0; b < bodies.size(); ++b)
-      if (gone(bodies.position(b))) body_gone[static_cast<size_t>(b)] = 1;
-  }
-  bool leaving = std::find(body_gone.begin(), body_gone.end(), 1) != body_gone.end();
-  for (size_t i = 0; i < p.size() && !leaving; ++i) leaving = p.body[i] < 0 && gone(p.x[i]);
-  if (leaving && (st.measuring || heat)) harvest(false);
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p.body[i] >= 0 || !gone(p.x[i])) continue;
-    const long long id = p.id[i];
-    const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
-    st.departed.push_back(
-        {id, p.mass[i], t, p.x[i].x, p.x[i].y, p.x[i].z, st.entered[id], st.entered[id] < 0.0, T});
-    ++st.left_total;
-    if (st.measuring) st.mass_left_window += p.mass[i];
-    sys.remove_particle_at(static_cast<int>(i));
-  }
-  // pellets leave whole, logged once with the body's mass (remove_body keeps the order of the others
-  // until the next step: body_gone's indices stay valid)
-  for (int b = 0; b < bodies.size(); ++b) {
-    const dem::Vec3 x = bodies.position(b);
-    if (!body_gone[static_cast<size_t>(b)]) continue;
-    const long long id = bodies.first_sphere_id(b);
-    const double m = bodies.mass(b);
-    const double T = heat ? heat->remove_granule(id) : std::numeric_limits<double>::quiet_NaN();
-    st.departed.push_back({id, m, t, x.x, x.y, x.z, st.entered[id], st.entered[id] < 0.0, T});
-    ++st.left_total;
-    if (st.measuring) st.mass_left_window += m;
-    sys.remove_body(b);
-  }
-}
-
-// 5. The flood feed.
-void FeedSection::insert() {
-  if (!(sys.time() >= st.next_insert - 0.5 * cfg.dt)) return;
-  flood_feed(sys, layer, source, st, heat.get());
-  st.next_insert += insert_dt;
-}
-
-// 6. One DEM step; the outlet's force ramps up.
-void FeedSection::step() {
-  st.particle_steps += static_cast<double>(sys.particles().size());
-  sys.step();
-  const double t = sys.time();
-  if (t <= ramp + cfg.dt) set_outlet(t);
-}
-
-// 7. While measuring, every step: the drive torque (also by stationarity bin), the outlet's force, the
-// plate's opening.
-void FeedSection::measure() {
-  if (!st.measuring) return;
-  const double t = sys.time();
-  const double m = drive_torque();  // drive torque on the screw
-  st.torque_sum += m, ++st.torque_steps;
-  st.zone_force_sum += outlet_force();
-  if (plate) {
-    const double gap = plate_opening();
-    st.plate_gap_sum += gap, st.plate_gap_max = std::max(st.plate_gap_max, gap);
-    if (gap <= 0.0) ++st.plate_closed_steps;
-  }
-  const size_t b = std::min(nbins - 1, static_cast<size_t>((t - st.t_start) / window_len * nbins));
-  st.bin_torque[b] += m, ++st.bin_steps[b];
-}
-
-// 7. Every sample interval: the contacts (true when it sampled).
-bool FeedSection::sample() {
-  if (!(sys.time() >= st.next_sample - 0.5 * cfg.dt)) return false;
-  harvest(true);
-  st.next_sample += sample_dt;
-  return true;
-}
-
-// 8. A heat window ends at the first sample at or after its end (whole multiples of the sample interval).
-void FeedSection::close_heat_window() {
-  const double t = sys.time();
-  if (!heat || !(t >= st.next_heat_window - 0.5 * cfg.dt)) return;
-  heat->advance(sys, st.measuring);
-  while (st.next_heat_window <= t + 0.5 * cfg.dt) st.next_heat_window += heat->interval_s();
-}
-
-// 9. The time-series row.
-void FeedSection::write_series() {
-  const double t = sys.time();
-  if (!(t >= st.next_series - 0.5 * cfg.dt)) return;
-  const auto& l = sys.ledger();
-  io::TimeseriesRecord row{{"time", t},
-                           {"granules", static_cast<double>(granules_in(sys))},
-                           {"granules_left", static_cast<double>(st.left_total)},
-                           {"torque_Nm", drive_torque()},
-                           {"kinetic_J", l.kinetic + l.rotational},
-                           {"dissipated_J", l.total_dissipated()},
-                           {"drive_work_J", l.wall_work.at(sw.screw_root) + l.wall_work.at(sw.screw_flight)},
-                           {"outlet_work_J", outlet_work()},
-                           {"ledger_residual_J", l.residual()}};
-  if (plate) {
-    row.push_back({"outlet_plate_force_N", plate_push()});
-    row.push_back({"outlet_plate_opening_mm", plate_opening() * 1e3});
-  } else {
-    row.push_back({"granules_in_outlet_zone", granules_in_zone()});
-    row.push_back({"outlet_zone_force_N", outlet_zone_force()});
-  }
-  row.push_back({"measuring", st.measuring ? 1.0 : 0.0});
-  if (heat) append_heat_columns(row, *heat);
-  out.append_timeseries(row);
-  st.next_series += series_dt;
-}
-
-void FeedSection::report_progress() {
-  if (progress)
-    progress->update(sys.time(), fmt::format("{} granules, {} left, torque {:.3g} N m", granules_in(sys),
-                                             st.left_total, drive_torque()));
-}
-
-// After the loop: the last checkpoint, the last, partial heat window, the last frame, the outlet log;
-// returns the loop's wall time [s].
-double FeedSection::finish() {
-  const double loop_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  if (budget) budget->timed_wall_s = loop_wall, budget->particle_steps = st.particle_steps;
-  sys.set_step_profile(nullptr);
-  if (write_checkpoints) save_checkpoint();  // a later run may extend this one (docs/restart.md)
-  if (heat) {                                // the last, partial window
-    heat->collect(sys);
-    sys.reset_contact_dissipation();
-    heat->advance(sys, st.measuring);
-  }
-  write_granule_frame(out, sys, granule_temperatures());
-  write_outlet_log(out.directory() / "outlet_granules.csv", st.departed, heat != nullptr);
-  return loop_wall;
-}
-
-// The answers over the measurement window (feed/src/answers.cpp).
-io::Json FeedSection::answers(double loop_wall) {
-  return feed_answers(c,
-                      {.geometry = fg,
-                       .screw = geo,
-                       .time_step = ts,
-                       .derived = derived,
-                       .walls = sw,
-                       .hopper_walls = hopper_walls,
-                       .segments = seg,
-                       .back_pressure = p_back,
-                       .back_force = back_force,
-                       .binned_window = window_len,
-                       .bins = nbins,
-                       .shape = dem::ClumpTemplate::kind_name(tmpl.kind),
-                       .spheres_per_granule = source.spheres_per_granule(),
-                       .plate_wall = plate_wall},
-                      sys, st, loop_wall, heat.get(), out.directory());
-}
-
-}  // namespace
+using detail::FeedSection;
 
 double feed_run_duration(const config::ResolvedCase& c) {
   return c.si("feed_run.duration");

@@ -208,8 +208,13 @@ std::vector<std::pair<std::string, double>> ScrewBarrelWalls::parameters() const
 
 ScrewWalls add_screw_barrel(dem::System& sys, const ScrewBarrelGeometry& geometry,
                             std::array<int, 4> materials) {
-  const std::vector<int> w = sys.add_analytic_walls(std::make_shared<const ScrewBarrelWalls>(geometry),
-                                                    {materials[0], materials[1], materials[2], materials[3]});
+  return add_screw_barrel(sys, std::make_shared<const ScrewBarrelWalls>(geometry), materials);
+}
+
+ScrewWalls add_screw_barrel(dem::System& sys, std::shared_ptr<const ScrewBarrelWalls> walls,
+                            std::array<int, 4> materials) {
+  const std::vector<int> w =
+      sys.add_analytic_walls(std::move(walls), {materials[0], materials[1], materials[2], materials[3]});
   return {.barrel = w[0], .screw_root = w[1], .screw_flight = w[2], .end_plate = w[3]};
 }
 

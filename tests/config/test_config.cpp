@@ -96,9 +96,9 @@ TEST(Quickstart, LoadsWithSIValuesAndListsDefaults) {
   // seed's water-bath procedure, 36 s into 5 L at 20 degC, which issue 7 makes the default).
   auto allowed_default = [](const std::string& entry) {
     for (const char* prefix :
-         {"numerics.", "output.", "contact.", "heat.mode ", "heat.screw ", "heat.bridge.", "heat.water_bath.",
-          "heat.barrel.radial_cells ", "heat.barrel.axial_cell_length ", "heat.barrel.radial_growth ",
-          "heat.barrel.heat_capacity_scale "})
+         {"numerics.", "output.", "contact.", "feed_run.until ", "feed_run.stationarity.", "heat.mode ",
+          "heat.screw ", "heat.bridge.", "heat.water_bath.", "heat.barrel.radial_cells ",
+          "heat.barrel.axial_cell_length ", "heat.barrel.radial_growth ", "heat.barrel.heat_capacity_scale "})
       if (entry.rfind(prefix, 0) == 0) return true;
     // an ideal sensor unless a lag is given (the steady answers do not depend on it)
     return entry.rfind("heat.thermocouples[", 0) == 0 && entry.find("].time_constant ") != std::string::npos;

@@ -3,6 +3,7 @@
 gt_add_test(NAME test_blockflow SOURCES test_blockflow.cpp LIBS granutherm_blockflow LABELS unit feed)
 gt_add_test(NAME test_screw_geometry SOURCES test_screw_geometry.cpp test_barrel_geometry.cpp test_screw_flight_end.cpp test_hopper_fillet.cpp LIBS granutherm_screw_geometry LABELS unit feed)
 gt_add_test(NAME test_outlet_flange SOURCES test_outlet_flange.cpp LIBS granutherm_screw_geometry LABELS unit feed)
+gt_add_test(NAME test_stationarity SOURCES test_stationarity.cpp LIBS granutherm_feed LABELS unit feed)
 gt_add_test(NAME test_screw_wall SOURCES test_screw_wall.cpp LIBS granutherm_feed LABELS unit feed)
 # The feed-section run through the binary.
 gt_add_test(NAME test_feed_run SOURCES test_feed_run.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
@@ -13,6 +14,12 @@ gt_add_test(NAME test_dem_checkpoint_file SOURCES test_checkpoint_file.cpp LIBS 
 # Checkpoint/restart of the feed-section run through the binary (docs/restart.md).
 gt_add_test(NAME test_feed_restart SOURCES test_feed_restart.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
 add_dependencies(test_feed_restart granutherm)
+# feed_run.until: stationary through the binary: stops when steady and precise, says so at its limit, restarts.
+gt_add_test(NAME test_feed_until_stationary SOURCES test_feed_until_stationary.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
+add_dependencies(test_feed_until_stationary granutherm)
+# --start-from: the warm start at another operating point through the binary.
+gt_add_test(NAME test_feed_warm_start SOURCES test_feed_warm_start.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
+add_dependencies(test_feed_warm_start granutherm)
 # `granutherm bench b3 --start RUN`: the test stand's benchmark from a run's checkpoint, through the binary.
 gt_add_test(NAME test_bench_b3 SOURCES test_bench_b3.cpp LABELS unit feed)
 add_dependencies(test_bench_b3 granutherm)

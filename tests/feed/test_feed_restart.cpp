@@ -338,7 +338,7 @@ TEST(FeedRestart, CheckpointOfAnOlderFormatIsRefusedNamingTheVersions) {
   }
   const gt::test::Result r = run(again, kTiny + " --set 'feed_run.duration=4 ms' --restart " + ckpt.string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("format version 4, this build reads version 5"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("format version 4, this build reads version 6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--restart"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(again / "summary.json"));
   fs::remove_all(out), fs::remove_all(again);

@@ -79,6 +79,8 @@ class FeedHeat {
   void advance(const dem::System& sys, bool measuring);
   /// Starts the measurement window's statistics and energy terms.
   void start_measuring();
+  /// A warm start at simulated time t (the heat starts there, before the first window).
+  void start_at(double t) { t_ = t; }
 
   double interval_s() const { return interval_; }
   double feed_temperature_K() const { return T_feed_; }

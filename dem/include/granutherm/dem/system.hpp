@@ -347,7 +347,14 @@ class System {
   /// truncated or corrupted checkpoint, another format version or byte order, or a different case; *this is
   /// then unchanged. Files: gt::coupling::write_dem_checkpoint (atomic).
   void save_checkpoint(std::ostream& out) const;
-  void restore_checkpoint(std::istream& in);
+  /// How restore_checkpoint treats the operating point. same_case: all of it is checked and taken from the
+  /// checkpoint. operating_point (a warm start at another operating point): the time step, the pair table
+  /// (frictions, restitution, rolling friction) and the analytic walls' parameters are not compared and stay
+  /// this System's, as do the walls' velocity, angular velocity and servo settings (target force, speed
+  /// limit, gain, stops); the caller checks that the geometry is the same. Positions, contacts with their
+  /// history, the walls' positions, the ledger and the clock come from the checkpoint.
+  enum class Restore { same_case, operating_point };
+  void restore_checkpoint(std::istream& in, Restore how = Restore::same_case);
 
  private:
   void rebuild();

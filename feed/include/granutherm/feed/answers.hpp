@@ -18,6 +18,7 @@
 #include "granutherm/feed/screw_walls.hpp"
 #include "granutherm/feed/segments.hpp"
 #include "granutherm/feed/state.hpp"
+#include "granutherm/feed/stationarity.hpp"
 #include "granutherm/io/json.hpp"
 
 namespace gt::coupling {
@@ -51,10 +52,21 @@ struct FeedAnswerSetup {
   double back_force = 0.0;     ///< the outlet's set force p A [N] (back_pressure_force, feed/from_case.hpp)
   double binned_window = 0.0;  ///< feed_run.duration - feed_run.measure_after: the stationarity bins' window
   size_t bins = 0;             ///< numerics.feed.stationarity_bins
-  const char* shape = "sphere";  ///< granules.shape
-  int spheres_per_granule = 1;   ///< ids per granule (pellets: one per sphere)
-  int plate_wall = -1;           ///< the outlet plate's DEM wall (back_pressure_by: plate), else -1
+  const char* shape = "sphere";     ///< granules.shape
+  int spheres_per_granule = 1;      ///< ids per granule (pellets: one per sphere)
+  int plate_wall = -1;              ///< the outlet plate's DEM wall (back_pressure_by: plate), else -1
+  StationarityCriteria criteria{};  ///< feed_run.stationarity
+  bool until_stationary = false;    ///< feed_run.until: stationary
+  double limit_s = 0.0;             ///< feed_run.duration
+  double revolution_s = 0.0;        ///< one screw revolution
 };
+
+/// The verdict over the whole revolutions of the measurement window (none before it opens).
+StationarityVerdict window_verdict(const FeedAnswerSetup& setup, const FeedState& st);
+
+/// The summary's `stationarity` block (every criterion, each revolution) and the answers' standard errors
+/// (feed/src/stationarity_json.cpp).
+void add_stationarity(io::Json& s, const FeedAnswerSetup& setup, const FeedState& st);
 
 /// The summary.json keys of the run; `loop_wall_s`: the wall time of the (timed) loop. Before the
 /// measurement window (a step budget that ends early, bench b2) only the simulated time and the granule

@@ -44,12 +44,24 @@ struct FeedCheckpoint {
 /// checkpoint was written with another thread count. Throws ConfigError (bad_checkpoint) for a file that is
 /// no feed checkpoint of this case and build; nothing of the run but `heat` is changed then (the run stops).
 /// `heat`: a run with heat, its FeedHeat fresh from the case, restored in place; else nullptr.
+/// `measure_after` and `duration`: the case's, counted from the state's time origin (a warm start's).
 FeedCheckpoint read_feed_checkpoint(const std::filesystem::path& file, const config::ResolvedCase& c,
                                     const dem::System& fresh, const dem::NormalSampler& sizes,
                                     const dem::NormalSampler& places, const FeedState& fresh_state,
-                                    double t_measure, double t_end, FeedHeat* heat);
+                                    double measure_after, double duration, FeedHeat* heat);
 
-/// The ConfigError of a --restart file that cannot be used, and why.
-ConfigError bad_checkpoint(const std::filesystem::path& path, const std::string& why);
+/// Reads `file` of write_feed_checkpoint for a warm start of case `c` (--start-from, docs/restart.md#warm-
+/// start): the same machine (the keys warm_start_may_change leaves out must agree), another operating point.
+/// The System is restored onto a copy of `fresh` keeping `fresh`'s operating point
+/// (dem::System::Restore::operating_point), the samplers continue, the FeedState is the old run's (the
+/// caller makes the new run's from it); the old run's heat is not read. ConfigError naming --start-from
+/// otherwise.
+FeedCheckpoint read_warm_start(const std::filesystem::path& file, const config::ResolvedCase& c,
+                               const dem::System& fresh, const dem::NormalSampler& sizes,
+                               const dem::NormalSampler& places);
+
+/// The ConfigError of a --restart (or --start-from) file that cannot be used, and why.
+ConfigError bad_checkpoint(const std::filesystem::path& path, const std::string& why,
+                           const char* option = "--restart");
 
 }  // namespace gt::feed

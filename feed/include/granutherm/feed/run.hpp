@@ -32,6 +32,9 @@ struct StepBudget {
 struct FeedCheckpoints {
   std::filesystem::path restart_from{};
   bool write = true;
+  /// a warm start (docs/restart.md#warm-start): the granular state of this checkpoint of another run of the
+  /// same machine, at this case's operating point; the run's clocks count from the state's time
+  std::filesystem::path start_from{};
 };
 
 /// The checkpoint file a run writes in its output folder.

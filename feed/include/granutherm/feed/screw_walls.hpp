@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,7 +32,11 @@ class ScrewBarrelWalls final : public dem::AnalyticWalls {
   int partner_count() const override { return 4; }
   Partner partner(int k) const override;
   int partner_of_surface(int s) const override;
-  double phase(double time) const override { return g_.omega() * time; }
+  /// The screw's turn at `time`: omega t plus the offset of a warm start at another speed (continuous
+  /// there: set_phase_offset before the first step).
+  double phase(double time) const override { return g_.omega() * time + phase_offset_; }
+  double phase_offset() const { return phase_offset_; }
+  void set_phase_offset(double rad) { phase_offset_ = rad; }
   /// The screw's surfaces (and a turning end plate) move at most R_bore |phi_a - phi_b|.
   double displacement(double phase_a, double phase_b) const override;
   void candidates(const dem::Vec3& x, double radius, double phase, double skin,
@@ -48,11 +53,15 @@ class ScrewBarrelWalls final : public dem::AnalyticWalls {
 
  private:
   ScrewBarrelGeometry g_;
+  double phase_offset_ = 0.0;  // [rad]
 };
 
 /// Adds the analytic screw and barrel to `sys` with materials {barrel, root, flight, end plate}; the screw
 /// turns with the geometry's omega. Once per System, before the first step.
 ScrewWalls add_screw_barrel(dem::System& sys, const ScrewBarrelGeometry& geometry,
+                            std::array<int, 4> materials);
+/// The same with a provider the caller keeps (a warm start sets its phase offset before the first step).
+ScrewWalls add_screw_barrel(dem::System& sys, std::shared_ptr<const ScrewBarrelWalls> walls,
                             std::array<int, 4> materials);
 
 /// The screw geometry of a System that has one (add_screw_barrel), else nullptr.

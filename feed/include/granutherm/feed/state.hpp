@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "granutherm/dem/system.hpp"
+#include "granutherm/feed/stationarity.hpp"
 
 namespace gt::feed {
 
@@ -57,7 +58,28 @@ struct FeedState {
   double spin_sum = 0.0;  // sum over samples of the granules' mean angular speed in the barrel [rad/s]
   double mass_left_window = 0.0;
   double particle_steps = 0.0;  // DEM cost
+  // whole screw revolutions (stationarity.hpp), boundaries at measure_after + k t_rev: the closed ones, and
+  // the open one's sums since rev_start
+  std::vector<Revolution> revolutions;
+  long long next_rev = 0;  // k of the open revolution's end
+  double rev_start = 0.0, rev_mass_out = 0.0, rev_holdup_start = 0.0, rev_drive_start = 0.0;
+  double rev_torque_sum = 0.0, rev_force_sum = 0.0, rev_gap_sum = 0.0;
+  long long rev_steps = 0;
+  // feed_run.until: stationary: the window opens at the next iteration (settled, or the limit is near),
+  // the run has reached its answer (stop), the window's first revolution, why the window opened
+  bool open_due = false, reached = false;
+  long long window_rev = -1;
+  int opened_by = 0;  // WindowOpened
+  // a warm start (--start-from): the simulated time of the state it started from (the run's clocks count
+  // from it; 0 for a fresh run), and the screw's turn: omega t + phase offset, continuous across it
+  double t_origin = 0.0;
+  long long fill_granules = 0;  // granules of the initial fill (a warm start: in the machine at its start)
+  double screw_omega = 0.0, screw_phase_offset = 0.0;
 };
+
+/// Why the measurement window opened: at measure_after (until: duration), because the moving window of
+/// revolutions was steady, or because the limit left no more time to wait.
+enum WindowOpened { kOpenedAtTime = 0, kOpenedSteady = 1, kOpenedAtLimit = 2 };
 
 /// Granules in the machine: free spheres and rigid bodies (pellets).
 inline long long granules_in(const dem::System& sys) {
