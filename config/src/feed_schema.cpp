@@ -122,9 +122,12 @@ std::shared_ptr<Schema> feed_run_section() {
               "start of the measurement window (discard the start-up before it); until: stationary, the "
               "earliest start, and the phase of the revolutions the run is judged by");
   s->section("stationarity", stationarity_section(), "steady state and precision").defaults_to("{}");
-  s->choice("initial_fill", {"empty", "channel"},
-            "empty: the hopper fills the channel; channel: the channel starts filled (loose lattice, solid "
-            "fraction about 0.3) to skip the filling transient");
+  s->choice(
+      "initial_fill", {"empty", "channel", "compacted"},
+      "empty: the hopper fills the channel; channel: the channel starts filled (random sequential "
+      "addition, solid fraction about 0.3) to skip the filling transient; compacted: granules on a "
+      "staggered lattice of layers between root and bore (on the 30 mm stand 1.8 times the loose fill's "
+      "granules: a shorter transient)");
   return s;
 }
 

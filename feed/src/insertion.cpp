@@ -103,6 +103,16 @@ dem::Quat random_orientation(dem::NormalSampler& s) {
 // its orientation (drawn from `places`; a sphere draws none), whether it is clear of the root, the bore and
 // every wall at x (rho: the distance of x from the axis), its volume, and its addition as granule
 // st.next_id (with its node, and its insertion time: from the feed, or prefilled).
+// Whether a sphere (centre x, radius r) is clear of every wall of `geo` by at least `skin`: no surface within
+// reach, and its centre not inside the flight (the query does not report a sphere wholly inside it, which a
+// granule thinner than the flight can be).
+bool clear_of_surfaces(const ScrewBarrelGeometry& geo, const dem::Vec3& x, double r, double skin,
+                       WallContacts& wc) {
+  wc.clear();
+  geo.query({x.x, x.y, x.z}, r, 0.0, wc, skin);
+  return wc.size == 0 && !geo.inside_flight({x.x, x.y, x.z}, 0.0);
+}
+
 struct Spheres {
   struct Granule {
     double r = 0.0;
@@ -116,9 +126,7 @@ struct Spheres {
                       const dem::Vec3& x, double rho, const dem::Quat&, WallContacts& wc) const {
     const double r = g.r, d_max = src.d_max;
     if (rho + r > ch.bore_radius - 0.01 * d_max || rho - r < ch.root_radius + 0.01 * d_max) return false;
-    wc.clear();
-    geo.query({x.x, x.y, x.z}, r, 0.0, wc, 0.02 * d_max);
-    return wc.size == 0;  // else too close to the flight or the end plate
+    return clear_of_surfaces(geo, x, r, 0.02 * d_max, wc);  // else too close to the flight or the end plate
   }
   static double volume(const Granule& g) { return 4.0 / 3.0 * kPi * g.r * g.r * g.r; }
   void add(dem::System& sys, const Granule& g, const dem::Vec3& x, const dem::Quat&, FeedState& st,
@@ -146,9 +154,7 @@ struct Pellets {
       const dem::Vec3 xs = x + dem::rotate(q, pl.shape.offset[k]);
       const double rs = pl.shape.radius[k], rho_s = std::hypot(xs.x, xs.y);
       if (rho_s + rs > Rb - 0.01 * d_max || rho_s - rs < Rs + 0.01 * d_max) return false;
-      wc.clear();
-      geo.query({xs.x, xs.y, xs.z}, rs, 0.0, wc, 0.02 * d_max);
-      if (wc.size != 0) return false;
+      if (!clear_of_surfaces(geo, xs, rs, 0.02 * d_max, wc)) return false;
     }
     return true;
   }
@@ -194,6 +200,49 @@ void fill_channel_with(Kind kind, dem::System& sys, const ScrewBarrelGeometry& g
   }
 }
 
+// The compacted fill for a kind of granule: layers of granules on coaxial cylinders between root and bore,
+// each a net of spacing a = 1.01 d (d: the largest bounding diameter) around (the same number of nodes in
+// every layer) and along the axis, every other layer shifted by half a spacing both ways, so that
+// neighbours in adjacent layers are at least a apart when the layers are a/sqrt(2) apart:
+// n = 1 + floor((h - a) / (a / sqrt 2)) layers over the channel depth h, evenly spaced. Every node clear of
+// the flight, the end plate and the granules placed before it (the loose fill's tests) takes a granule,
+// its size drawn as for the loose fill. Measured on the 30 mm stand (3 mm granules, h = 5.5 mm, two
+// layers): 2771 granules in the channel, solid fraction 0.32-0.37 by segment, against 1544 and 0.19-0.21
+// for the loose fill (feed_section.segments[].solid_fraction).
+template <class Kind>
+void compact_channel_with(Kind kind, dem::System& sys, const ScrewBarrelGeometry& geo, const FillChannel& ch,
+                          FeedState& st, FeedHeat* heat) {
+  GranuleSource& src = kind.src;
+  const double Rb = ch.bore_radius, Rs = ch.root_radius, z_out = ch.z_out;
+  const double a = 1.01 * src.extent_max(), r_node = 0.5 * a;
+  const double h = Rb - Rs - 0.02 * src.d_max;  // the loose fill's margins at root and bore
+  if (!(h >= a)) return;                        // no room for a layer
+  const int layers = 1 + static_cast<int>(std::floor((h - a) / (a / std::sqrt(2.0))));
+  const double gap = layers > 1 ? (h - a) / (layers - 1) : 0.0;
+  WallContacts wc;
+  FillGrid grid(Rb, z_out, src.extent_max());  // the layers' nets do not match exactly: overlaps are skipped
+  // the same number of nodes around in every layer (the innermost layer's: chords >= a), so that the odd
+  // layers' nodes sit between the even layers' ones
+  const double rho0 = Rs + 0.01 * src.d_max + r_node;
+  const int around = static_cast<int>(std::floor(kPi / std::asin(std::min(1.0, a / (2 * rho0)))));
+  for (int k = 0; k < layers; ++k) {
+    const double rho = rho0 + k * gap;
+    const double shift = k % 2 ? 0.5 : 0.0;
+    for (double z = r_node + shift * a; z <= z_out - r_node; z += a)
+      for (int j = 0; j < around; ++j) {
+        const double th = 2 * kPi * (j + shift) / around;
+        const dem::Vec3 x{rho * std::cos(th), rho * std::sin(th), z};
+        const typename Kind::Granule g = kind.next();
+        const dem::Quat q = kind.orientation();
+        const double r = Kind::bound(g);
+        if (!grid.is_free(x, r, 0.01 * src.d_max) || !kind.clear_of_walls(geo, ch, g, x, rho, q, wc))
+          continue;
+        grid.add(x, r);
+        kind.add(sys, g, x, q, st, heat, false);
+      }
+  }
+}
+
 // flood_feed for a kind of granule: at random places in the layer, wherever the granule (pellets: its
 // bounding sphere) is free of every sphere near the layer and of the granules inserted so far; a pellet's
 // orientation is drawn once it is placed.
@@ -236,6 +285,14 @@ void fill_channel(dem::System& sys, const ScrewBarrelGeometry& geo, const FillCh
     fill_channel_with(Pellets{src}, sys, geo, ch, st, heat);
   else
     fill_channel_with(Spheres{src}, sys, geo, ch, st, heat);
+}
+
+void compact_channel(dem::System& sys, const ScrewBarrelGeometry& geo, const FillChannel& ch,
+                     GranuleSource& src, FeedState& st, FeedHeat* heat) {
+  if (src.pellet)
+    compact_channel_with(Pellets{src}, sys, geo, ch, st, heat);
+  else
+    compact_channel_with(Spheres{src}, sys, geo, ch, st, heat);
 }
 
 HopperLayer hopper_layer(double bore_radius, double fill_level, double half_width, double length,

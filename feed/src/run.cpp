@@ -41,6 +41,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
 
 #include "feed_section.hpp"
 
@@ -235,13 +236,11 @@ void FeedSection::add_heat() {
 // the pressure compacts (fill_channel); then the hopper's first flood feed: granules at rest in a layer under
 // the fill level, wherever they do not overlap.
 void FeedSection::initial_fill() {
-  if (!restarting && !warm && c.text("feed_run.initial_fill") == "channel")
-    fill_channel(sys, geo,
-                 {.bore_radius = Rb,
-                  .root_radius = Rs,
-                  .z_out = plate ? z_seat : z_out,
-                  .area = derived.channel_area_m2},
-                 source, st, heat.get());
+  const std::string& fill = c.text("feed_run.initial_fill");
+  const FillChannel channel{
+      .bore_radius = Rb, .root_radius = Rs, .z_out = plate ? z_seat : z_out, .area = derived.channel_area_m2};
+  if (!restarting && !warm && fill == "channel") fill_channel(sys, geo, channel, source, st, heat.get());
+  if (!restarting && !warm && fill == "compacted") compact_channel(sys, geo, channel, source, st, heat.get());
   st.prefilled = st.next_id;
   st.fill_granules = st.prefilled / source.spheres_per_granule();
   layer = hopper_layer(Rb, fill_level, half_w, L_open, extent);

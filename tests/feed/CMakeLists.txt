@@ -17,6 +17,9 @@ add_dependencies(test_feed_restart granutherm)
 # feed_run.until: stationary through the binary: stops when steady and precise, says so at its limit, restarts.
 gt_add_test(NAME test_feed_until_stationary SOURCES test_feed_until_stationary.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
 add_dependencies(test_feed_until_stationary granutherm)
+# feed_run.initial_fill: compacted (the staggered lattice) through the binary.
+gt_add_test(NAME test_compacted_fill SOURCES test_compacted_fill.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
+add_dependencies(test_compacted_fill granutherm)
 # --start-from: the warm start at another operating point through the binary.
 gt_add_test(NAME test_feed_warm_start SOURCES test_feed_warm_start.cpp LIBS granutherm_io granutherm_common LABELS unit feed)
 add_dependencies(test_feed_warm_start granutherm)

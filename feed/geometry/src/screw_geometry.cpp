@@ -189,6 +189,14 @@ bool ScrewBarrelGeometry::may_touch(const Eigen::Vector3d& p_lab, double radius,
   return axial_gap_bound(g, rho, c_, r_root_) <= reach;
 }
 
+bool ScrewBarrelGeometry::inside_flight(const Eigen::Vector3d& p_lab, double phi) const {
+  const Eigen::Vector3d p = lab_to_screw(p_lab, phi);
+  const double rho = std::hypot(p.x(), p.y());
+  if (rho <= r_root_ || rho >= r_tip_ || p.z() <= s_.z_start_m || p.z() >= s_.z_end_m) return false;
+  const double raw = p.z() - z0_ - c_ * std::atan2(p.y(), p.x());
+  return std::abs(raw - s_.lead_m * std::nearbyint(raw / s_.lead_m)) < half_b_;
+}
+
 void ScrewBarrelGeometry::query(const Eigen::Vector3d& p_lab, double radius, double phi, WallContacts& out,
                                 double skin, QueryParts parts) const {
   if (parts.barrel) query_barrel(p_lab, radius, out, skin);

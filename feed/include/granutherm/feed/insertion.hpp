@@ -51,6 +51,12 @@ struct FillChannel {
 void fill_channel(dem::System& sys, const ScrewBarrelGeometry& geo, const FillChannel& ch, GranuleSource& src,
                   FeedState& st, FeedHeat* heat);
 
+/// Compacted initial fill (`feed_run.initial_fill: compacted`): granules on a staggered lattice of layers
+/// between root and bore, clear of every wall (feed/src/insertion.cpp: on the 30 mm stand 1.8 times the
+/// granules of the loose fill), deterministic but for the drawn sizes.
+void compact_channel(dem::System& sys, const ScrewBarrelGeometry& geo, const FillChannel& ch,
+                     GranuleSource& src, FeedState& st, FeedHeat* heat);
+
 /// The flood feed's insertion layer in the hopper: x in [-half_width, half_width], z in [0, length], at
 /// height y, with `attempts` tries per feed.
 struct HopperLayer {

@@ -249,6 +249,12 @@ class ScrewBarrelGeometry {
   /// angle phi? False means query() would return nothing (an exact lower bound is used for the flight).
   bool may_touch(const Eigen::Vector3d& p_lab, double radius, double phi, double skin = 0.0) const;
 
+  /// Whether a point (lab frame, screw angle phi) lies inside the flight's solid, |zeta| < a between root
+  /// and tip over the screw's length (zeta: the axial offset from the flight's centre helicoid). query()
+  /// reports the surfaces within reach of a sphere's surface, so it does not report a sphere wholly inside
+  /// the flight; insertion tests this too.
+  bool inside_flight(const Eigen::Vector3d& p_lab, double phi) const;
+
   /// All wall candidates with gap < skin, appended to out (lab frame). phi: screw angle.
   void query(const Eigen::Vector3d& p_lab, double radius, double phi, WallContacts& out, double skin = 0.0,
              QueryParts parts = QueryParts()) const;
