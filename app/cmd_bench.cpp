@@ -29,7 +29,12 @@ namespace {
 int run_b2(const bench::B1Options& o, bool law_given) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const std::string file = std::string(GT_SOURCE_DIR) + "/cases/test_stand_30mm.yaml";
-  std::vector<config::Override> sets{config::parse_override("output.frame_interval=1000 s")};
+  // B2 is defined on the stand with the zone outlet and the loose channel fill (bench/b2/README.md), whatever
+  // the case's defaults for runs
+  std::vector<config::Override> sets{config::parse_override("output.frame_interval=1000 s"),
+                                     config::parse_override("outlet.back_pressure_by=zone"),
+                                     config::parse_override("feed_run.initial_fill=channel"),
+                                     config::parse_override("feed_run.until=duration")};
   if (law_given) sets.push_back(config::parse_override("contact.normal_law=" + o.law));
   const config::ResolvedCase c = config::load_case(file, config::case_schema(), sets);
   const std::filesystem::path dir =

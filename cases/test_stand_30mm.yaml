@@ -3,17 +3,24 @@
 # What it is: the extended feed section of a 30 mm single-screw extruder (seed paper, "validation"): screw
 # D = 30 mm, channel depth h = 5.5 mm (h/D = 0.18), square pitch t = D, a 90 mm hopper opening and 6 D of
 # screw after it, flood-fed with 3 mm spherical PA6-like granules (seed material table), against a back
-# pressure at the outlet (the seed's EDEM force field; here the last lead of the screw).
+# pressure at the outlet: the stand's spring-loaded cone, here the force-controlled plate 8 mm beyond the
+# flight's end (the seed's EDEM force field is `back_pressure_by: zone`, kept for comparing with the seed).
 # Operating window of the seed study for this screw: 150-640 rpm (Pi_N 1.04e-4 ... 4.43e-4), back pressure
 # 36-164 bar, external friction 0.1-0.4, granules 2-4 mm (L/D 1-2 for cylinders).
 # Why it conveys: a smooth bore with barrel friction 0.4 against a screw at 0.1 builds the pressure by
 # block-flow theory (`granutherm check` prints the stall check: it can build 36 bar over 6 D); with equal
-# frictions it stalls (docs/blockflow.md).
+# frictions it stalls (docs/blockflow.md). Open (issue 19): whether every corner of the seed's window
+# conveys on this smooth bore; the stand most likely has a grooved feed bush, which the block-flow check
+# does not model yet.
+# How it runs: from a compacted channel fill (a lattice, 1.8 times the loose fill's granules), the window
+# opens once 4 revolutions are steady and the run stops once the window is steady with standard errors
+# below 3 % (docs/feed-section.md#run-until-stationary), at the latest at 12 s. Another operating point of
+# the same machine starts from a finished run's state: `granutherm run CASE --start-from RUN/checkpoint.bin`
+# (docs/restart.md#warm-start).
 # Cost: about 6300 granules once full, time step 1.3e-6 s, so one screw revolution at 150 rpm is 3e5 steps,
-# about 1.9e9 particle-steps: about 7 minutes on one core (4.5e6 particle-steps/s, the quickstart's rate),
-# the 7.5 revolutions of this case about an hour (estimate; not yet run in full). The channel starts filled
-# (loose, solid fraction about 0.3) and the flood feed tops it up. Like the quickstart, the outlet zone
-# applies the set pressure only in proportion to its fill (docs/feed-section.md).
+# about 1.9e9 particle-steps: about 7 minutes on one core (4.5e6 particle-steps/s, the quickstart's rate).
+# The shipped zone case (3 s, two threads) took 35 min 40 s and was not stationary; the time to a stationary
+# answer of this one is measured in validation/test_stand/ (issue 19).
 case:
   name: test_stand_30mm
   description: >-
@@ -101,14 +108,18 @@ hopper:
 
 outlet:
   back_pressure: 36 bar           # seed 36-164 bar
-  back_pressure_by: zone         # the seed's EDEM force field; `plate`: the test stand's force-controlled plate (docs/feed-section.md)
-  zone_length: 30 mm              # one lead
+  back_pressure_by: plate         # the stand's spring-loaded cone: a force-controlled plate beyond the flight; `zone`: the seed's EDEM force field, for comparing with the seed (docs/feed-section.md#which-outlet)
+  plate:
+    chamber_length: 8 mm          # flight end to the plate's seat (the space between screw tip and cone)
+    max_opening: 4 mm             # the cone's stroke
+  zone_length: 30 mm              # one lead (back_pressure_by: zone)
   zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 
 feed_run:
-  duration: 3 s
-  measure_after: 1.5 s
-  initial_fill: channel
+  until: stationary               # the window opens once 4 revolutions are steady, the run stops once it is steady and precise
+  duration: 12 s                  # the limit: 30 revolutions at 150 rpm
+  measure_after: 0.8 s            # the earliest window start (the back pressure has risen, the channel filled)
+  initial_fill: compacted         # a lattice near the running channel's density: a shorter fill transient
 
 heat:
   # The test stand's heat answers (docs/coupled-heat.md): thermocouples at three axial positions, two depths

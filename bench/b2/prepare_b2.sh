@@ -27,7 +27,9 @@ $py "$here/make_stl.py" --case "$case_file" --out "$cache" $stl_args >"$cache/ma
 fill="$cache/fill_run"
 rm -rf "$fill"
 # a few steps are enough: frame 0 (t = 0) holds the channel fill and the first flood-feed layer
+# B2's state: the zone outlet and the loose channel fill (the case's run defaults are the plate and compacted)
 "$exe" run "$case_file" -o "$fill" -j 1 -q --set feed_run.duration=20us --set feed_run.measure_after=10us \
+  --set outlet.back_pressure_by=zone --set feed_run.initial_fill=channel --set feed_run.until=duration \
   >"$cache/fill_run.log" 2>&1 || { tail -n 20 "$cache/fill_run.log" >&2; exit 1; }
 # shellcheck disable=SC2046
 $py "$here/fill_to_data.py" "$fill" "$cache/b2_fill.data" --box $(cat "$cache/box.txt") >"$cache/fill_to_data.log" \

@@ -50,8 +50,11 @@ main() {
 # One fill run; skipped when its stamp (case, overrides, binary version) is that of a finished run.
 fill_one() {
   local law=$1 dir="$cache/fill_$1"
+  # B3's state: the zone outlet from the loose channel fill (the case's run defaults are the plate, the
+  # compacted fill and run-until-stationary), as its LIGGGHTS side (liggghts/in.b3) models it
   local sets=(--set "feed_run.duration=$duration" --set "feed_run.measure_after=$measure"
-              --set "contact.normal_law=$law")
+              --set "contact.normal_law=$law" --set outlet.back_pressure_by=zone
+              --set feed_run.initial_fill=channel --set feed_run.until=duration)
   local version stamp
   version=$("$exe" --version | head -n 1)
   stamp=$( (cat "$case_file"; printf '%s\n' "${sets[@]}" "$version") | sha256sum | cut -c1-16)
