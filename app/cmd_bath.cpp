@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "bath_design.hpp"
 #include "bath_table.hpp"
 #include "commands.hpp"
 #include "granutherm/common/error.hpp"
@@ -30,6 +31,8 @@ using Words = std::vector<std::string>;
 struct BathOptions {
   Words granule_mass, granule_T, water, water_T, vessel, heat_loss, T_mix, cp, mass_flow, collect;
   Words u_T_mix, u_water_T, u_water, u_granule_mass, u_vessel, u_heat_loss;
+  Words target;  // --design: the target uncertainty of the mean granule temperature
+  bool design = false;
   std::string material;
   std::string run_dir;
   std::string population;
@@ -202,7 +205,98 @@ int run_bath_of_run(const BathOptions& o) {
   return kExitOk;
 }
 
+// `--design`: water masses against the shortest collect time that meets the target uncertainty, and a table
+// of water mass x collect time (the bath's rise and the uncertainty), for the mass flow and expected
+// granule temperature given (or a run's, with --run).
+int run_bath_design(const BathOptions& o) {
+  BathDesignInputs in;
+  std::string label;
+  thermal::EnthalpyCurve g{thermal::PiecewiseLinearTable::constant(1.0, "none"), kC};
+  if (!o.run_dir.empty()) {
+    const io::Json s = io::read_json_file(std::filesystem::path(o.run_dir) / "summary.json");
+    if (!s.contains("water_bath") || !s.contains("heat") || !s.at("heat").contains("granule_cp"))
+      bad("--run", o.run_dir, "a feed-section run with heat that conveyed (its summary has `water_bath`)");
+    std::vector<double> T, v;
+    for (const auto& x : s.at("heat").at("granule_cp").at("temperatures_K").as_array())
+      T.push_back(x.as_double());
+    for (const auto& y : s.at("heat").at("granule_cp").at("values_J_per_kg_K").as_array())
+      v.push_back(y.as_double());
+    g = thermal::EnthalpyCurve(T.size() == 1 ? thermal::PiecewiseLinearTable::constant(v[0], "run c_p")
+                                             : thermal::PiecewiseLinearTable(T, v, "run c_p"),
+                               kC);
+    label = "the run's c_p(T)";
+    in.mass_flow = s.at("throughput_kg_per_h").as_double() / 3600.0;
+    in.granule_T = s.at("granule_outlet_T_mean_degC").as_double() + kC;
+    in.bath.T_water0 = s.at("water_bath").at("T_water0_degC").as_double() + kC;
+    in.bath.vessel_heat_capacity = s.at("water_bath").at("vessel_J_per_K").as_double();
+  } else {
+    g = granule_curve(o, label);
+    if (o.mass_flow.empty()) bad("--mass-flow", "", "--design needs the granules' mass flow, e.g. 24 kg/h");
+    in.mass_flow = positive("--mass-flow", o.mass_flow, u::kMassFlow, "24 kg/h");
+    if (o.granule_T.empty())
+      bad("--granule-T", "", "--design needs the expected granule temperature, e.g. 30 degC");
+    in.granule_T = absolute_T("--granule-T", o.granule_T, 1.0, kC + 400.0, "above 0 K and at most 400 degC");
+    if (o.water_T.empty()) bad("--water-T", "", "give the bath temperature before the shot, e.g. 20 degC");
+    in.bath.T_water0 = absolute_T("--water-T", o.water_T, kC, kC + 100.0, "liquid water: 0 degC to 100 degC");
+    if (o.vessel.empty())
+      bad("--vessel", "", "give the vessel heat capacity, e.g. 470 J/K (0 J/K to neglect it)");
+    in.bath.vessel_heat_capacity = non_negative("--vessel", o.vessel, u::kHeatCapacity, "470 J/K");
+  }
+  if (o.target.empty()) bad("--target", "", "--design needs the target uncertainty, e.g. --target 0.5 K");
+  in.target = positive("--target", o.target, u::kTemperature, "0.5 K");
+  if (o.u_T_mix.empty())
+    bad("--uncertainty-T-mix", "", "--design needs the probe's uncertainty, e.g. 0.01 K");
+  in.u.T_mix = non_negative("--uncertainty-T-mix", o.u_T_mix, u::kTemperature, "0.01 K");
+  in.u.T_water0 = o.u_water_T.empty()
+                      ? in.u.T_mix
+                      : non_negative("--uncertainty-water-T", o.u_water_T, u::kTemperature, "0.01 K");
+  if (!o.u_vessel.empty())
+    in.u.vessel_heat_capacity = non_negative("--uncertainty-vessel", o.u_vessel, u::kHeatCapacity, "50 J/K");
+  if (!o.u_heat_loss.empty())
+    in.u.heat_loss = non_negative("--uncertainty-heat-loss", o.u_heat_loss, u::kEnergy, "20 J");
+  fmt::print("water bath design (docs/water-bath-and-balance.md#sizing-the-bath)\n");
+  fmt::print("  granules       {:.4g} kg/h at {:.3f} degC, {}\n", in.mass_flow * 3600.0, in.granule_T - kC,
+             label);
+  fmt::print("  bath           T_w0 {:.3f} degC, vessel {:.4g} J/K\n", in.bath.T_water0 - kC,
+             in.bath.vessel_heat_capacity);
+  fmt::print(
+      "  readings       T_mix +- {:.3g} K, T_w0 +- {:.3g} K (vessel +- {:.3g} J/K, heat loss +- {:.3g} J)\n",
+      in.u.T_mix, in.u.T_water0, in.u.vessel_heat_capacity, in.u.heat_loss);
+  fmt::print("  target         mean granule temperature +- {:.3g} K\n", in.target);
+  const std::vector<double> litres = {1, 2, 5, 10, 20};
+  fmt::print("shortest collect time per water volume (at T_w0)\n");
+  fmt::print("  {:>8} {:>12} {:>12} {:>12} {:>14}\n", "water [L]", "collect [s]", "granules [kg]", "rise [K]",
+             "uncertainty [K]");
+  for (double L : litres) {
+    const double mw = coupling::water_mass_from_volume(L * 1e-3, in.bath.T_water0);
+    const BathDesignPoint p = shortest_collect(in, g, mw);
+    if (p.collect_s == 0.0)
+      fmt::print("  {:>8.3g} {:>12} (not within 3600 s)\n", L, "-");
+    else
+      fmt::print("  {:>8.3g} {:>12.1f} {:>12.4g} {:>12.3f} {:>14.3g}\n", L, p.collect_s,
+                 in.mass_flow * p.collect_s, p.rise_K, p.uncertainty_K);
+  }
+  const std::vector<double> times = {10, 20, 36, 60, 120};
+  fmt::print("uncertainty [K] (bath rise [K]) by water volume and collect time\n  {:>8}", "water [L]");
+  for (double t : times) fmt::print(" {:>15}", fmt::format("{:g} s", t));
+  fmt::print("\n");
+  for (double L : litres) {
+    const double mw = coupling::water_mass_from_volume(L * 1e-3, in.bath.T_water0);
+    fmt::print("  {:>8.3g}", L);
+    for (double t : times) {
+      const BathDesignPoint p = bath_design_point(in, g, mw, t);
+      fmt::print(" {:>15}", fmt::format("{:.3g} ({:.2g})", p.uncertainty_K, p.rise_K));
+    }
+    fmt::print("\n");
+  }
+  fmt::print(
+      "a larger rise resolves the mean better but loses more heat to the room during collection and "
+      "mixing (not modelled: keep it small, or measure the loss by the cooling-curve extrapolation)\n");
+  return kExitOk;
+}
+
 int run_bath(const BathOptions& o) {
+  if (o.design) return run_bath_design(o);
   if (!o.run_dir.empty()) return run_bath_of_run(o);
   if (!o.population.empty()) bad("--population", o.population, "only with --run");
   std::string label;
@@ -322,6 +416,12 @@ void register_bath(CLI::App& app, Action& action) {
   q("--uncertainty-granule-mass", o->u_granule_mass, "of the granule mass, e.g. 2 g");
   q("--uncertainty-vessel", o->u_vessel, "of the vessel heat capacity, e.g. 50 J/K");
   q("--uncertainty-heat-loss", o->u_heat_loss, "of the heat loss, e.g. 20 J");
+  cmd->add_flag("--design", o->design,
+                "size the bath: the shortest collect time per water volume that resolves the mean granule "
+                "temperature to --target, given --mass-flow, --granule-T, --water-T, --vessel and "
+                "--uncertainty-T-mix (or --run)");
+  q("--target", o->target,
+    "with --design: the target standard uncertainty of the mean granule T, e.g. 0.5 K");
   cmd->add_option(
       "--run", o->run_dir,
       "a finished feed run with heat: its bath (summary.json); --water, --water-T, --vessel, --collect, "

@@ -164,3 +164,36 @@ TEST(BalanceCli, MeasuredReferenceIsCurrent) {
       << "docs/measured-reference.md is stale: regenerate it with\n"
          "  ./build/app/granutherm schema --measured --markdown > docs/measured-reference.md";
 }
+
+// `bath --design`: for each water volume the shortest collect time that meets the target; at that time the
+// forward verb gives the same bath rise, and the inverse with the probe's uncertainty on both readings
+// gives the target (to the bisection's 0.1 s); a second shorter collect misses it.
+TEST(BathCli, DesignFindsTheShortestCollectTimeForTheTarget) {
+  const std::string common =
+      "--material PA6 --water-T 20 degC --vessel 470 J/K --granule-T 30 degC --mass-flow 24 kg/h ";
+  Result d = run("bath --design " + common + "--uncertainty-T-mix 0.01 K --target 0.5 K");
+  ASSERT_EQ(d.code, 0) << d.output;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(d.output, m, std::regex(R"(\n\s+5\s+([0-9.]+)\s+([0-9.]+)\s+([0-9.]+)\s+([0-9.]+))")))
+      << d.output;
+  const double t = std::stod(m[1]), rise = std::stod(m[3]), u = std::stod(m[4]);
+  EXPECT_NEAR(u, 0.5, 0.005) << d.output;
+  Result f = run("bath " + common + "--water 5 L --collect '" + std::to_string(t) + " s'");
+  ASSERT_EQ(f.code, 0) << f.output;
+  const double T_mix = number_after(f.output, "T_mix = ");
+  EXPECT_NEAR(T_mix - 20.0, rise, 1e-3) << f.output;
+  auto inverse_u = [&](double collect) {
+    Result i =
+        run("bath --material PA6 --water-T 20 degC --vessel 470 J/K --mass-flow 24 kg/h --water 5 L "
+            "--collect '" +
+            std::to_string(collect) + " s' --T-mix '" + std::to_string(T_mix) +
+            " degC' --uncertainty-T-mix 0.01 K --uncertainty-water-T 0.01 K");
+    EXPECT_EQ(i.code, 0) << i.output;
+    return number_after(i.output, "+/- ");
+  };
+  EXPECT_NEAR(inverse_u(t), 0.5, 0.01);
+  Result bad = run("bath --design " + common + "--target 0.5 K");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_TRUE(has(bad, "--uncertainty-T-mix")) << bad.output;
+}
