@@ -16,6 +16,7 @@ void register_schema(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_bench(CLI::App& app, Action& action);
 void register_bath(CLI::App& app, Action& action);
+void register_thermocouples(CLI::App& app, Action& action);
 void register_balance(CLI::App& app, Action& action);
 void register_doe(CLI::App& app, Action& action);
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   gt::app::register_schema(app, action);
   gt::app::register_bench(app, action);
   gt::app::register_bath(app, action);
+  gt::app::register_thermocouples(app, action);
   gt::app::register_balance(app, action);
   gt::app::register_doe(app, action);
   try {

@@ -6,6 +6,9 @@ gt_add_test(NAME test_measured_balance SOURCES test_measured_balance.cpp LIBS gr
 # The bath and balance verbs through the binary.
 gt_add_test(NAME test_bath_cli SOURCES test_bath_cli.cpp LIBS granutherm_io granutherm_common LABELS unit coupling)
 add_dependencies(test_bath_cli granutherm)
+# `granutherm thermocouples`: the 3-pair estimate from the field file and the proposed placement.
+gt_add_test(NAME test_thermocouple_placement SOURCES test_thermocouple_placement.cpp LIBS granutherm_io granutherm_common LABELS unit coupling)
+add_dependencies(test_thermocouple_placement granutherm)
 # Explicit per-step contact conduction (the b1-heat benchmark's pass) against analytic rates.
 gt_add_test(NAME test_contact_conduction SOURCES test_contact_conduction.cpp LIBS granutherm_contact_conduction
             LABELS unit coupling)
