@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Case files: schema, YAML reading with validation, SI conversion (granutherm_config).
-add_library(granutherm_config src/schema.cpp src/case_reader.cpp src/case_schema.cpp src/feed_schema.cpp src/heat_schema.cpp src/measured_schema.cpp src/feed_fit.cpp)
+add_library(granutherm_config src/schema.cpp src/case_reader.cpp src/case_schema.cpp src/feed_schema.cpp src/heat_schema.cpp src/measured_schema.cpp src/feed_fit.cpp src/restart_keys.cpp)
 target_include_directories(granutherm_config PUBLIC include)
 # granutherm_dem: the pellet templates, for the feed section's clearance and fit checks (feed_fit.cpp);
 # granutherm_screw_geometry: the analytic screw those checks build (its types are in feed_fit.hpp)

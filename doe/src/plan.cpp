@@ -90,6 +90,11 @@ std::shared_ptr<Schema> plan_section() {
        "overrides of the base case for every point, as for --set: [\"output.frame_interval=20 ms\", "
        "\"granules.shape=cylinder\"] (reduced resolution, a granule shape the factors need)")
       .optional();
+  s->boolean("warm_start",
+             "feed-section plans: a point starts from the state of the nearest finished point that differs "
+             "from it in operating-point keys only (--start-from, docs/restart.md#warm-start); replicates "
+             "after the first start afresh, so that the pure error is not shrunk by a shared start")
+      .defaults_to("false");
   return s;
 }
 
@@ -370,6 +375,7 @@ Plan load_plan(const std::string& path, const std::string& base_case_override) {
     if (plan.base_case.is_relative())
       plan.base_case = std::filesystem::path(path).parent_path() / plan.base_case;
   }
+  plan.warm_start = c.boolean("plan.warm_start");
   if (c.has("plan.set"))
     for (const auto& arg : c.words("plan.set")) {
       try {

@@ -114,7 +114,8 @@ RunReport run_points(const Study& study, const std::string& granutherm, const Ru
       std::error_code ec;
       fs::remove(study.out / "status" / (id + ".exit"), ec);  // a stale code must not outlive this try
       const pid_t pid =
-          spawn("/bin/sh", {"sh", "-c", job_line(study.out, granutherm, id)}, env, /*own_group=*/true, false);
+          spawn("/bin/sh", {"sh", "-c", job_line(study.out, granutherm, id, study.plan.warm_start)}, env,
+                /*own_group=*/true, false);
       if (pid < 0)
         throw std::runtime_error(std::string("cannot start a point: fork: ") + std::strerror(errno));
       running[pid] = Running{r, std::chrono::steady_clock::now()};

@@ -3,6 +3,8 @@
 // responses (study.hpp lists the files).
 #include "granutherm/doe/study.hpp"
 
+#include "granutherm/config/restart_keys.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -98,6 +100,41 @@ void write_text(const fs::path& p, const std::string& text, bool durable = false
 
 }  // namespace
 
+namespace {
+
+// plan.warm_start: each first replicate's possible start points, nearest first in coded space (ties by
+// id), among the points whose overrides differ from its own in warm-start keys only.
+void warm_sources(Study& s) {
+  auto overrides = [](const StudyPoint& p) {
+    std::map<std::string, std::string> m;
+    for (const auto& o : p.overrides) m[o.path] = o.value;
+    return m;
+  };
+  for (StudyPoint& p : s.points) {
+    if (p.replicate > 0) continue;
+    const auto mine = overrides(p);
+    std::vector<std::pair<double, std::string>> near;
+    for (const StudyPoint& q : s.points) {
+      if (q.id == p.id) continue;
+      const auto theirs = overrides(q);
+      bool same_machine = true;
+      for (const auto& [k, v] : mine)
+        if (!theirs.count(k) || theirs.at(k) != v)
+          same_machine = same_machine && config::warm_start_may_change(k);
+      for (const auto& [k, v] : theirs)
+        if (!mine.count(k)) same_machine = same_machine && config::warm_start_may_change(k);
+      if (!same_machine) continue;
+      double d2 = 0.0;
+      for (size_t i = 0; i < p.coded.size(); ++i) d2 += (p.coded[i] - q.coded[i]) * (p.coded[i] - q.coded[i]);
+      near.emplace_back(d2, q.id);
+    }
+    std::sort(near.begin(), near.end());
+    for (const auto& [d2, id] : near) p.warm_from.push_back(id);
+  }
+}
+
+}  // namespace
+
 Study prepare_study(const Plan& plan, const fs::path& out) {
   Study s;
   s.plan = plan;
@@ -136,14 +173,27 @@ Study prepare_study(const Plan& plan, const fs::path& out) {
     }
     s.points.push_back(std::move(p));
   }
+  if (plan.warm_start) warm_sources(s);
   return s;
 }
 
-std::string job_line(const fs::path& out, const std::string& granutherm, const std::string& id) {
+std::string job_line(const fs::path& out, const std::string& granutherm, const std::string& id,
+                     bool warm_start) {
+  // a warm start: the first point of warm/ID.txt that finished (exit 0) and left its checkpoint, at run
+  // time (the same line serves the local runner, GNU parallel and the Slurm array)
+  const std::string from =
+      warm_start ? fmt::format(
+                       "src=; for c in $(cat warm/{} 2>/dev/null); do if [ \"$(cat status/$c.exit "
+                       "2>/dev/null)\" = 0 ] && [ -f points/$c/checkpoint.bin ]; then "
+                       "src=points/$c/checkpoint.bin; break; fi; done; ",
+                       id + ".txt")
+                 : std::string();
   return fmt::format(
-      "cd {} && {} run cases/{}.yaml -o points/{} -j ${{OMP_NUM_THREADS:-1}} -q > logs/{}.log 2>&1; rc=$?; "
+      "cd {} && {}{} run cases/{}.yaml -o points/{} -j ${{OMP_NUM_THREADS:-1}} -q{} > logs/{}.log 2>&1; "
+      "rc=$?; "
       "echo $rc > status/{}.exit; exit $rc",
-      shell_quote(out.string()), shell_quote(granutherm), id, id, id, id);
+      shell_quote(out.string()), from, shell_quote(granutherm), id, id,
+      warm_start ? " ${src:+--start-from \"$src\"}" : "", id, id);
 }
 
 namespace {
@@ -271,8 +321,16 @@ void write_study(const Study& s, const std::string& granutherm) {
                          "), written by granutherm doe from " + s.plan.base_case.string() + "\n" +
                          p.case_yaml);
   }
+  if (s.plan.warm_start) {
+    fs::create_directories(s.out / "warm", ec);
+    for (const auto& p : s.points) {
+      std::string ids;
+      for (const auto& q : p.warm_from) ids += q + "\n";
+      write_text(s.out / "warm" / (p.id + ".txt"), ids);
+    }
+  }
   std::string jobs;
-  for (const auto& p : s.points) jobs += job_line(s.out, granutherm, p.id) + "\n";
+  for (const auto& p : s.points) jobs += job_line(s.out, granutherm, p.id, s.plan.warm_start) + "\n";
   write_text(s.out / "jobs.txt", jobs);
   write_text(s.out / "plan.yaml", s.plan.yaml);
   write_text(s.out / "design.csv", design_csv(s));

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "granutherm/common/checkpoint_io.hpp"
+#include "granutherm/config/restart_keys.hpp"
 #include "granutherm/coupling/dem_checkpoint.hpp"
 #include "granutherm/coupling/feed_heat.hpp"
 #include "granutherm/dem/checkpoint_error.hpp"
@@ -163,53 +164,11 @@ FeedState read_state(std::istream& in) {
   return s;
 }
 
-// The case's keys that a restart may change, because they change no state: the run's end, how often
-// checkpoints, frames, time-series rows and progress lines are written, the guards (what stops the run,
-// what counts as a pinch: dem/guards.hpp), and when the run is stationary (feed_run.until, stationarity).
-// Every other key must be the same as in the checkpoint.
-constexpr std::array<std::string_view, 14> kRestartMayChange = {
-    "feed_run.duration",
-    "feed_run.until",
-    "feed_run.stationarity.revolutions",
-    "feed_run.stationarity.holdup_change",
-    "feed_run.stationarity.holdup_change_per_revolution",
-    "feed_run.stationarity.throughput_std_error",
-    "feed_run.stationarity.drive_power_std_error",
-    "numerics.checkpoint_interval",
-    "output.thermo_interval",
-    "output.frame_interval",
-    "output.timeseries_interval",
-    "numerics.dem.max_overlap_fraction",
-    "numerics.dem.pinch_overlap_fraction",
-    "numerics.dem.max_energy_error"};
-
-bool restart_may_change(const std::string& path) {
-  return std::find(kRestartMayChange.begin(), kRestartMayChange.end(), path) != kRestartMayChange.end();
-}
-
-// The case's keys that a warm start (--start-from) may change besides those: the operating point (screw
-// speed, back pressure, the pairs' frictions and restitution), heat, what is run and written, the DoE's
-// and the baseline's settings. The machine (geometry, outlet kind, granules, materials, contact law,
-// hopper) must be the same.
-bool warm_start_may_change(const std::string& path) {
-  auto starts = [&](std::string_view p) { return path.rfind(p, 0) == 0; };
-  if (restart_may_change(path)) return true;
-  if (path == "screw.speed" || path == "outlet.back_pressure" || path == "outlet.zone_force") return true;
-  if (starts("interactions[")) return path.size() < 8 || path.substr(path.size() - 8) != ".between";
-  if (path.find(".thermal") != std::string::npos) return true;  // materials' thermal properties
-  for (std::string_view p : {"heat", "feed_run.", "output.", "case.", "block_flow.", "numerics.seed",
-                             "numerics.feed.pressure_ramp_time", "numerics.feed.sample_interval",
-                             "numerics.feed.stationarity_bins", "numerics.feed.segments_per_lead",
-                             "numerics.feed.zone_release_speed", "numerics.feed.zone_full_solid_fraction"})
-    if (starts(p)) return true;
-  return false;
-}
-
 struct KeyValue {
   std::string path, canonical, text;
 };
 std::vector<KeyValue> case_fingerprint(const config::ResolvedCase& c,
-                                       bool (*may_change)(const std::string&) = restart_may_change) {
+                                       bool (*may_change)(const std::string&) = config::restart_may_change) {
   std::vector<KeyValue> v;
   for (const auto& [path, e] : c.entries()) {
     if (may_change(path)) continue;
@@ -263,10 +222,11 @@ FeedHeader read_header(std::istream& in) {
 // The first key in which the checkpoint's case and this one differ, as a ConfigError.
 void check_same_case(const config::ResolvedCase& c, std::vector<KeyValue> saved,
                      const std::filesystem::path& path, bool warm = false) {
-  const std::vector<KeyValue> here = case_fingerprint(c, warm ? warm_start_may_change : restart_may_change);
+  const std::vector<KeyValue> here =
+      case_fingerprint(c, warm ? config::warm_start_may_change : config::restart_may_change);
   if (warm)
     saved.erase(std::remove_if(saved.begin(), saved.end(),
-                               [](const KeyValue& k) { return warm_start_may_change(k.path); }),
+                               [](const KeyValue& k) { return config::warm_start_may_change(k.path); }),
                 saved.end());
   const std::string rule =
       warm ? "the same machine as the run of the checkpoint " + path.string() +
@@ -274,7 +234,7 @@ void check_same_case(const config::ResolvedCase& c, std::vector<KeyValue> saved,
                  "outlet.zone_force, the interactions' values, heat, feed_run, output and the keys a restart "
                  "may change; docs/restart.md#warm-start)"
            : "the same case as the run of the checkpoint " + path.string() + " (a restart may change only " +
-                 fmt::format("{}", fmt::join(kRestartMayChange, ", ")) + ")";
+                 fmt::format("{}", fmt::join(config::kRestartMayChange, ", ")) + ")";
   size_t a = 0, b = 0;
   while (a < saved.size() || b < here.size()) {
     if (b == here.size() || (a < saved.size() && saved[a].path < here[b].path))

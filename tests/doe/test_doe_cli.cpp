@@ -141,3 +141,27 @@ TEST(DoeCli, PlanReferenceIsCurrent) {
       << "docs/doe-plan-reference.md is stale: regenerate it with\n"
          "  ./build/app/granutherm schema --plan --markdown > docs/doe-plan-reference.md";
 }
+
+// plan.warm_start: with -J 1 the points run in order; the first starts afresh, each later first replicate
+// from the nearest finished point (its start time is that point's end), and the second centre replicate
+// afresh (its pure error must not be shrunk by a shared start).
+TEST(DoeCli, WarmStartsFromTheNearestFinishedPoint) {
+  Scratch dir("cli_warm");
+  const std::string out = dir / "out";
+  Result r = run("doe " + kSrc + "/tests/data/doe/tiny_screw_warm.yaml -o " + out + " --run -J 1 -j 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto summary = [&](const std::string& id) {
+    return gt::io::read_json_file(fs::path(out) / "points" / id / "summary.json");
+  };
+  auto started_from = [&](const std::string& id) {
+    const auto f = summary(id).at("feed_section");
+    return f.contains("warm_start_from_s") ? f.at("warm_start_from_s").as_double() : 0.0;
+  };
+  const double end1 = summary("001").at("simulated_time_s").as_double();
+  EXPECT_EQ(started_from("001"), 0.0);
+  EXPECT_NEAR(started_from("002"), end1, 1e-9);  // 003 (nearer) had not run yet
+  EXPECT_NEAR(started_from("003"), end1, 1e-9);  // 001 and 002 equally near: the first id
+  EXPECT_EQ(started_from("004"), 0.0);           // the second centre replicate
+  EXPECT_EQ(read_file(out + "/warm/004.txt"), "");
+  EXPECT_NE(read_file(out + "/jobs.txt").find("--start-from"), std::string::npos);
+}

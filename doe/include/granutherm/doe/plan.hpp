@@ -113,6 +113,7 @@ struct Plan {
   std::string name, description;
   std::filesystem::path base_case;         ///< resolved against the plan's folder
   std::vector<config::Override> base_set;  ///< plan.set: applied to the base case before the factors
+  bool warm_start = false;                 ///< plan.warm_start (docs/doe.md#warm-starts)
   DesignSpec design;
   std::vector<Factor> factors;
   FitSpec fit;

@@ -33,7 +33,10 @@ struct StudyPoint {
   int replicate = 0;             ///< 0: the first run of this coded point
   std::vector<config::Override> overrides;
   std::string case_yaml;  ///< the resolved case
-  io::Json block_flow;    ///< null where the base case is no screw case
+  /// plan.warm_start: the points it may start from, nearest first (coded distance; those that differ from
+  /// it in operating-point keys only, config::warm_start_may_change); empty for a replicate after the first
+  std::vector<std::string> warm_from;
+  io::Json block_flow;  ///< null where the base case is no screw case
 };
 
 struct Study {
@@ -53,7 +56,8 @@ void write_study(const Study& study, const std::string& granutherm);
 
 /// The shell line of one point (POSIX sh): cd OUT && granutherm run cases/NNN.yaml -o points/NNN -q
 /// > logs/NNN.log 2>&1; rc=$?; echo $rc > status/NNN.exit; exit $rc. Threads: OMP_NUM_THREADS.
-std::string job_line(const std::filesystem::path& out, const std::string& granutherm, const std::string& id);
+std::string job_line(const std::filesystem::path& out, const std::string& granutherm, const std::string& id,
+                     bool warm_start = false);
 
 enum class PointState { pending, finished, failed };
 const char* to_string(PointState s);
