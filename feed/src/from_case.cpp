@@ -109,6 +109,21 @@ blockflow::PlugModel read_plug_model(const config::ResolvedCase& c, const FeedGe
   const std::string& gm = c.text("granules.material");
   m.barrel_friction = pair_friction(c, gm, c.text("barrel.material"));
   m.screw_friction = pair_friction(c, gm, c.text("screw.material"));
+  // A grooved bush (docs/blockflow.md#grooved-bush): over the grooves' share of the circumference
+  // phi = N w / (pi D_b) the plug slides on the granules held in the grooves, with the granules' own friction
+  // f_i (the granule pair's sliding friction, an estimate of the bulk's internal friction), on the lands
+  // with f_b: f_b' = (1 - phi) f_b + phi f_i over the grooved part of the conveying length. The plug's
+  // largest build-up, B_max L, is linear in f_b, so the length-weighted mean of f_b' and f_b over the
+  // conveying length gives the stall check exactly; the groove flanks' form closure is left out (the model
+  // errs towards stalling).
+  if (g.grooves.kind != GrooveKind::none) {
+    const double bore_d = g.screw.diameter_m + 2.0 * g.screw.clearance_m;
+    const double phi = std::min(1.0, g.grooves.count * g.grooves.width_m / (std::numbers::pi * bore_d));
+    const double f_grooved = (1.0 - phi) * m.barrel_friction + phi * pair_friction(c, gm, gm);
+    const double z0 = g.hopper.z_end_m, z1 = g.screw.z_end_m;
+    const double grooved = std::clamp(g.grooves.z_end_m, z0, z1) - z0;
+    m.barrel_friction = (grooved * f_grooved + (z1 - z0 - grooved) * m.barrel_friction) / (z1 - z0);
+  }
   m.stress_ratio = c.si("block_flow.stress_ratio");
   m.bulk_density_kg_m3 = c.si("block_flow.bulk_density");
   m.screw_speed_rev_s = g.screw.speed_rev_s;  // the one conversion of screw.speed, read_feed_geometry's
