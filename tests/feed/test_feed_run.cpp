@@ -295,3 +295,18 @@ TEST(FeedRun, PlatePushedOpenLetsTheGranulesOutThroughTheGap) {
               1e-9 * e.at("dissipated").as_double());
   EXPECT_LT(std::abs(e.at("residual").as_double()), 1e-3 * e.at("drive_work").as_double());
 }
+
+// A grooved bush in the block-flow baseline (docs/blockflow.md#grooved-bush): 6 grooves 3 mm wide in a
+// 30.2 mm bore cover phi = 18/(pi 30.2) of the circumference; with f_b 0.35 and the granules' 0.5,
+// f_b' = 0.35 + 0.15 phi = 0.37846 over the 45 mm of 180 mm that are grooved: f_barrel = 0.35712.
+TEST(FeedRun, CheckTakesAGroovedBushAsAnEffectiveBarrelFriction) {
+  const std::string kase = std::string(GT_SOURCE_DIR) + "/tests/data/cases/feed_30mm_check.yaml";
+  const std::string grooves =
+      " --set barrel.grooves.kind=axial --set barrel.grooves.count=6 --set 'barrel.grooves.width=3 mm' --set "
+      "'barrel.grooves.depth=2 mm' --set 'barrel.grooves.length=135 mm'";
+  const gt::test::Result smooth = gt::test::run_granutherm("check " + kase);
+  const gt::test::Result grooved = gt::test::run_granutherm("check " + kase + grooves);
+  ASSERT_EQ(grooved.code, 0) << grooved.output;
+  EXPECT_NE(smooth.output.find("f_barrel 0.35,"), std::string::npos) << smooth.output;
+  EXPECT_NE(grooved.output.find("f_barrel 0.357,"), std::string::npos) << grooved.output;
+}
