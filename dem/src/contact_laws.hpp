@@ -33,6 +33,11 @@
 
 namespace gt::dem {
 
+// Component-wise c ? a : b (a select, not a branch: vectorises as a blend).
+inline Vec3 select(bool c, const Vec3& a, const Vec3& b) {
+  return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
+
 struct ContactIn {
   Vec3 en;                     // unit normal, partner b -> a
   double delta;                // overlap > 0
@@ -60,8 +65,8 @@ struct ContactLaw {
   static constexpr NormalLaw kNormal = NL;
   static constexpr RollingModel kRolling = RM;
 
-  static inline ContactOut eval(const ContactIn& in, const PairParams& pair, const StepParams& step,
-                                ContactState& st) {
+  [[gnu::always_inline]] static inline ContactOut eval(const ContactIn& in, const PairParams& pair,
+                                                       const StepParams& step, ContactState& st) {
     const double estar = pair.estar, gstar = pair.gstar, beta = pair.beta, ct = pair.ct, mu = pair.mu;
     const double mur = pair.mur, ky = pair.ky, inv_e2 = pair.inv_e2;
     const double kappa = step.kappa, hdt = step.hdt, dt = step.dt;
@@ -84,12 +89,11 @@ struct ContactLaw {
       o.un = 0.4 * kn * d * d;
     } else {
       const double k1 = ky * in.rstar, k2 = k1 * inv_e2;
-      if (d >= st.dmax) {
-        st.dmax = d;
-        fel = k1 * d;
-      } else {
-        fel = std::max(0.0, k2 * (d - st.dmax * (1.0 - k1 / k2)));
-      }
+      // loading (d >= d_max) or unloading, as selects (std::max(0, x) is 0 < x ? x : 0)
+      const bool loading = d >= st.dmax;
+      const double unloaded = k2 * (d - st.dmax * (1.0 - k1 / k2));
+      fel = loading ? k1 * d : (0.0 < unloaded ? unloaded : 0.0);
+      st.dmax = loading ? d : st.dmax;
       kn = k1;
       o.fn = fel;
       o.un = fel * fel / (2.0 * k2);
@@ -99,51 +103,49 @@ struct ContactLaw {
         kt = 8.0 * gstar * std::sqrt(in.rstar * d);
       }
     }
-    // tangential spring with history and Coulomb limit
+    // tangential spring with history and Coulomb limit (slip or stick as selects; the slip ratio's value is
+    // used only where it slips, so a 0/0 where it sticks does not matter)
     Vec3 s = st.shear + hdt * vtr;
     s -= dot(s, en) * en;
-    Vec3 ft = -kt * s;
+    const Vec3 ft0 = -kt * s;
     const double cap = mu * std::abs(o.fn);
     const double s2 = dot(s, s);
+    const bool slip = kt * kt * s2 > cap * cap;
+    const double ratio = cap / (kt * std::sqrt(s2));
+    Vec3 ft = select(slip, ft0 * ratio, ft0);
+    s = select(slip, s * ratio, s);
     o.tangential_damping = 0.0;
-    if (kt * kt * s2 > cap * cap) {
-      const double ratio = cap / (kt * std::sqrt(s2));
-      ft *= ratio;
-      s *= ratio;
-    } else if constexpr (NL == NormalLaw::hertz_mindlin) {
-      ft -= gt * vtr;
-      o.tangential_damping = gt * dot(vtr, vtr) * dt;
+    if constexpr (NL == NormalLaw::hertz_mindlin) {
+      ft = select(slip, ft, ft0 - gt * vtr);
+      o.tangential_damping = slip ? 0.0 : gt * dot(vtr, vtr) * dt;
     }
     st.shear = s;
     o.ft = ft;
     o.ut = 0.5 * kt * dot(s, s);
-    // rolling resistance
+    // rolling resistance (the cases without a moment as selects of 0)
     o.ur = 0.0;
     o.ur_old = 0.0;
     o.mroll = {};
     if constexpr (RM == RollingModel::cdt) {
       const Vec3 wrel = in.wa - in.wb;
       const double wm2 = dot(wrel, wrel);
-      if (wm2 > 0.0) {
-        const Vec3 wt = wrel - dot(wrel, en) * en;
-        double scale = mur * fel * in.rstar / std::sqrt(wm2);
-        const double lim = 1.0 / (in.inv_i * dt);  // |M| <= |w_t| / ((1/Ia+1/Ib) dt)
-        if (scale > lim) scale = lim;
-        o.mroll = -scale * wt;
-      }
+      const Vec3 wt = wrel - dot(wrel, en) * en;
+      const double scale0 = mur * fel * in.rstar / std::sqrt(wm2);
+      const double lim = 1.0 / (in.inv_i * dt);  // |M| <= |w_t| / ((1/Ia+1/Ib) dt)
+      const double scale = scale0 > lim ? lim : scale0;
+      o.mroll = select(wm2 > 0.0, -scale * wt, Vec3{});
     } else if constexpr (RM == RollingModel::epsd) {
       const double kr = 2.25 * kn * mur * mur * in.rstar * in.rstar;
-      if (kr > 0.0) {
-        o.ur_old = 0.5 * dot(st.roll, st.roll) / kr;
-        const Vec3 wrel = in.wa - in.wb;
-        Vec3 m = st.roll - (kr * hdt) * wrel;
-        m -= dot(m, en) * en;
-        const double mmax = mur * in.rstar * fel;
-        const double m2 = dot(m, m);
-        if (m2 > mmax * mmax) m *= mmax / std::sqrt(m2);
-        o.mroll = m;
-        o.ur = 0.5 * dot(m, m) / kr;
-      }
+      const bool on = kr > 0.0;
+      o.ur_old = on ? 0.5 * dot(st.roll, st.roll) / kr : 0.0;
+      const Vec3 wrel = in.wa - in.wb;
+      Vec3 m = st.roll - (kr * hdt) * wrel;
+      m -= dot(m, en) * en;
+      const double mmax = mur * in.rstar * fel;
+      const double m2 = dot(m, m);
+      m = select(m2 > mmax * mmax, m * (mmax / std::sqrt(m2)), m);
+      o.mroll = select(on, m, Vec3{});
+      o.ur = on ? 0.5 * dot(m, m) / kr : 0.0;
     }
     return o;
   }

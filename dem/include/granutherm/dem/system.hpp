@@ -123,6 +123,14 @@ struct StepParams {
   double kappa = 0.0, hdt = 0.0, dt = 0.0;
 };
 
+/// The instruction set of the pair pass's vector kernel (dem/src/system_pairs.cpp). Both give the same bits
+/// (the same IEEE operations in the same order, no FMA); `automatic` (the default) takes AVX2 where the CPU
+/// has it, or what the environment variable GT_SIMD (sse2, avx2) names. Process-wide; avx2 falls back to sse2
+/// on a CPU without it.
+enum class SimdPath { automatic, sse2, avx2 };
+void set_simd_path(SimdPath path);
+SimdPath simd_path();  // the path in use (never automatic)
+
 namespace detail {
 struct ForcePass;
 struct ForceBlocks;
