@@ -17,8 +17,9 @@
     bench/profile_parts.py perf --bin build-prof/app/granutherm p.data
 
 The pair and wall passes are split by source line: every instruction goes to the line of the pass's own
-body it was inlined into (addr2line -i, outermost frame in system_forces.cpp), and the line ranges of the
-sections are found from the section comments of the source (--src, default: this checkout).
+body it was inlined into (addr2line -i, outermost frame in system_forces.cpp, or system_pairs.cpp for the pair
+pass and its lane kernel where that file exists), and the line ranges of the sections are found from the
+section comments of the source (--src, default: this checkout).
 """
 import argparse
 import collections
@@ -123,16 +124,11 @@ def sections(src):
     """[(name, first, last)] of the pair pass and the wall pass (system_forces.cpp), and of the conduction
     pass (contact_conduction.cpp); single-line sections take precedence."""
     L = open(os.path.join(src, 'dem/src/system_forces.cpp')).read().splitlines()
-    p0 = find(L, r'void System::pair_pass\(')
-    loop = find(L, r'for \(size_t s = s0; s < s1; \+\+s\)', p0)
-    sep, tch = find(L, r'// 1\. separated', loop), find(L, r'// 2\. touching', loop)
-    law, led = find(L, r'Law::eval\(', tch), find(L, r'// 3\. ledger', tch)
-    sto, tail = find(L, r'// 4\. the new state', led), find(L, r'double\* A = ts\.A;', led)
-    p1 = find(L, r'^}', tail)
-    pair = [('contact law (Law::eval, inlined)', law, law), ('separation test', loop, sep - 1),
-            ('contact ends (separated)', sep, tch - 1), ('touching: normal, inputs, force, torques', tch, led - 1),
-            ('per-contact ledger', led, sto - 1), ('slot state store', sto, tail - 1),
-            ('prologue, thread sums', 0, loop - 1), ('prologue, thread sums', tail, p1)]
+    if os.path.exists(os.path.join(src, 'dem/src/system_pairs.cpp')):
+        pair = pair_sections(src)
+        p1 = 0
+    else:
+        pair, p1 = old_pair_sections(L)
     w0 = find(L, r'void System::wall_pass\(', p1)
     wl = find(L, r'for \(size_t s = s0; s < s1; \+\+s\)', w0)
     an = find(L, r'if \(WSF\[s\] != kNoSurface\)', wl)
@@ -153,6 +149,47 @@ def sections(src):
     h2 = find(C, r'// pass 2:', h1)
     heat = [('pass 1: flux of every pair slot', h1, h2 - 1), ('pass 2: sum per sphere, walls, update', h2, len(C))]
     return pair, wall, heat
+
+
+def pair_sections(src):
+    """The pair pass of system_pairs.cpp (the separation test split from the lane kernel): its sections, by
+    line of that file (the kernel pair_lanes_* is a function of its own, its lines in the same file)."""
+    L = open(os.path.join(src, 'dem/src/system_pairs.cpp')).read().splitlines()
+    k0 = find(L, r'inline void pair_lanes\(')
+    kl = find(L, r'for \(int k = 0; k < n; \+\+k\)', k0)
+    klaw = find(L, r'Law::eval\(', kl)
+    kled = find(L, r'// ledger:', klaw)
+    kst = find(L, r'// the new state of the slot', kled)
+    k1 = find(L, r'^}', kst)
+    p0 = find(L, r'void System::pair_pass\(', k1)
+    sep = find(L, r'// 1\. the separation test', p0)
+    lst = find(L, r'// 2\. the touching slots', sep)
+    gat = find(L, r'// 3\. the touching contacts', lst)
+    call = find(L, r'\(uniform \? lanes_uniform : lanes_mixed\)', gat)
+    ordr = find(L, r'// 4\. in slot order', call)
+    p1 = find(L, r'^}', ordr)
+    return [('lanes: contact law (Law::eval, inlined)', klaw, klaw),
+            ('lanes: normal, overlap, inputs', k0, klaw - 1), ('lanes: force, torques', klaw + 1, kled - 1),
+            ('lanes: per-contact ledger', kled, kst - 1), ('lanes: state out', kst, k1),
+            ('separation test (all slots)', sep, lst - 1), ('touching list', lst, gat - 1),
+            ('gather into the lanes', gat, call - 1), ('kernel call', call, call),
+            ('scatter of the slot state', call + 1, ordr - 1),
+            ('in slot order: separated slots, overlap watch, sums', ordr, p1), ('prologue', p0, sep - 1)]
+
+
+def old_pair_sections(L):
+    """The scalar pair pass of system_forces.cpp (before system_pairs.cpp): its sections and last line."""
+    p0 = find(L, r'void System::pair_pass\(')
+    loop = find(L, r'for \(size_t s = s0; s < s1; \+\+s\)', p0)
+    sep, tch = find(L, r'// 1\. separated', loop), find(L, r'// 2\. touching', loop)
+    law, led = find(L, r'Law::eval\(', tch), find(L, r'// 3\. ledger', tch)
+    sto, tail = find(L, r'// 4\. the new state', led), find(L, r'double\* A = ts\.A;', led)
+    p1 = find(L, r'^}', tail)
+    pair = [('contact law (Law::eval, inlined)', law, law), ('separation test', loop, sep - 1),
+            ('contact ends (separated)', sep, tch - 1), ('touching: normal, inputs, force, torques', tch, led - 1),
+            ('per-contact ledger', led, sto - 1), ('slot state store', sto, tail - 1),
+            ('prologue, thread sums', 0, loop - 1), ('prologue, thread sums', tail, p1)]
+    return pair, p1
 
 
 def section_of(secs, line):
@@ -191,11 +228,15 @@ class Lines:
         return res
 
 
+# the functions of the pair pass (system_pairs.cpp: the pass and its lane kernel's SSE2 and AVX2 builds)
+PAIR_FNS = r'System::pair_pass<|pair_lanes_(sse2|avx2)<'
+
+
 # ---- parts -------------------------------------------------------------------------------------------
 PARTS = [  # (part, function-name pattern); costs of a function's OpenMP regions go with it
     ('neighbour rebuild', r'^gt::dem::System::rebuild\(\)$'),
     ('first half kick + drift', r'^gt::dem::System::step\(\) \[clone \._omp_fn'),
-    ('pair pass', r'System::pair_pass<'),
+    ('pair pass', r'System::pair_pass<'),  # with the lane kernel pair_lanes_* it calls
     ('wall pass (incl. analytic queries)', r'System::wall_pass<'),
     ('gather', r'System::gather\('),
     ('force hooks', r'::(apply|prepare)\(gt::dem::ForceHookView'),
@@ -235,7 +276,9 @@ def callgrind_report(args):
         print(f'| {n} | {v:,} | {100 * v / total:.2f} % | {v / ps:.1f} |')
     pair, wall, heat = sections(args.src)
     lines = Lines(args.bin)
-    for title, pat, secs, own in (('pair pass', r'System::pair_pass<', pair, 'system_forces.cpp'),
+    new = os.path.exists(os.path.join(args.src, 'dem/src/system_pairs.cpp'))
+    pair_pat, pair_own = (PAIR_FNS, 'system_pairs.cpp') if new else (r'System::pair_pass<', 'system_forces.cpp')
+    for title, pat, secs, own in (('pair pass', pair_pat, pair, pair_own),
                                   ('wall pass', r'System::wall_pass<', wall, 'system_forces.cpp'),
                                   ('contact conduction', r'ContactConduction::step_t<.*_omp_fn', heat,
                                    'contact_conduction.cpp')):
@@ -246,7 +289,7 @@ def callgrind_report(args):
         out, execs = collections.Counter(), collections.Counter()
         for a, (s, c) in items:
             sec = section_of(secs, where[a])
-            out[sec] += s + c
+            out[sec] += s if sec == 'kernel call' else s + c  # the kernel's own lines are counted apart
             execs[sec] = max(execs[sec], s)  # the Ir of one instruction are its executions
         print(f'\n{title}, by section (most executions of one instruction: slot visits, touching contacts, ...):'
               '\n\n| section | Ir | share of all | executions |\n| --- | ---: | ---: | ---: |')
@@ -280,15 +323,15 @@ def perf_report(args):
         ip, sym, dso = int(m.group(1), 16), re.sub(r'\+0x[0-9a-f]+$', '', m.group(2).strip()), m.group(3)
         mine = os.path.basename(dso) == exe
         n[sym if mine else f'[{os.path.basename(dso)}] {sym}'] += 1
-        if mine and base and re.search(r'pair_pass|wall_pass', sym):
-            addrs['pair' if 'pair_pass' in sym else 'wall'][ip - base[0] + base[1]] += 1
+        if mine and base and re.search(r'pair_pass|pair_lanes_|wall_pass', sym):
+            addrs['wall' if 'wall_pass' in sym else 'pair'][ip - base[0] + base[1]] += 1
 
     def S(pat):
         return sum(v for k, v in n.items() if re.search(pat, k))
 
     rows = [('neighbour rebuild', S(r'System::rebuild|detail::permute|__introsort')),
             ('first half kick + drift', S(r'^gt::dem::System::step')),
-            ('pair pass', S(r'pair_pass<')), ('wall pass (without the queries)', S(r'wall_pass<')),
+            ('pair pass', S(r'pair_pass<|pair_lanes_')), ('wall pass (without the queries)', S(r'wall_pass<')),
             ('analytic screw geometry (+ libm)', S(r'ScrewBarrel|\[libm')), ('gather', S(r'System::gather')),
             ('force hooks', S(r'OutletZoneForce|::apply$')), ('second half kick + energies', S(r'System::kick')),
             ('ledger reductions (finish_force_pass)', S(r'finish_force_pass')),
@@ -302,7 +345,9 @@ def perf_report(args):
     for which, secs in (('pair', pair), ('wall', wall)):
         if not addrs[which]:
             continue
-        where = lines.outer(list(addrs[which]), 'system_forces.cpp')
+        own = 'system_pairs.cpp' if which == 'pair' and os.path.exists(
+            os.path.join(args.src, 'dem/src/system_pairs.cpp')) else 'system_forces.cpp'
+        where = lines.outer(list(addrs[which]), own)
         c = collections.Counter()
         for a, k in addrs[which].items():
             c[section_of(secs, where[a])] += k
