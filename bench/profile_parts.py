@@ -132,7 +132,7 @@ def sections(src):
     w0 = find(L, r'void System::wall_pass\(', p1)
     wl = find(L, r'for \(size_t s = s0; s < s1; \+\+s\)', w0)
     an = find(L, r'if \(WSF\[s\] != kNoSurface\)', wl)
-    qy = find(L, r'analytic_->query\(', an)
+    qy = find(L, r'analytic_->query(_groups)?\(', an)
     pl = find(L, r'else if \(WL\.shape == Wall::Shape::plane\)', an)
     ov = find(L, r'const double delta = std::isfinite\(dist\)', pl)
     ws, wt = find(L, r'// 2\. separated', ov), find(L, r'// 3\. touching', ov)
@@ -222,9 +222,13 @@ class Lines:
                     m = re.match(r'(.*):(\d+)', ln.split(' (discriminator')[0])
                     if m and cur is not None:
                         self.cache[cur].append((os.path.basename(m.group(1)), int(m.group(2))))
+        # the outermost frame in own_file; in system_pairs.cpp the innermost (the lane kernel's own lines, not
+        # the line of its SSE2 or AVX2 wrapper)
         res = {}
         for a in addrs:
-            res[a] = next((l for f, l in reversed(self.cache.get(a, [])) if f == own_file), 0)
+            frames = self.cache.get(a, [])
+            frames = frames if own_file == 'system_pairs.cpp' else list(reversed(frames))
+            res[a] = next((l for f, l in frames if f == own_file), 0)
         return res
 
 

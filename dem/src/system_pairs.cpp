@@ -236,16 +236,21 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   auto* const lanes_mixed = avx2 ? pair_lanes_avx2<Law, false> : pair_lanes_sse2<Law, false>;
   for (int base = 0; base < nt; base += kLanes) {
     const int m = std::min(kLanes, nt - base);
+    // (two loops, each with few pointers: the particles' data, then the slots' state)
     for (int k = 0; k < m; ++k) {
-      const int j = tl[base + k];
-      const size_t s = s0 + j;
+      const size_t s = s0 + tl[base + k];
       const int a = pa[s], b = pb[s];
-      L.dx[k] = bdx[j], L.dy[k] = bdy[j], L.dz[k] = bdz[j], L.r2[k] = br2[j];
       L.ra[k] = R[a], L.rb[k] = R[b], L.ma[k] = M[a], L.mb[k] = M[b], L.ia[k] = II[a], L.ib[k] = II[b];
       const Vec3 vr = V[a] - V[b];
       L.vx[k] = vr.x, L.vy[k] = vr.y, L.vz[k] = vr.z;
       L.wax[k] = W[a].x, L.way[k] = W[a].y, L.waz[k] = W[a].z;
       L.wbx[k] = W[b].x, L.wby[k] = W[b].y, L.wbz[k] = W[b].z;
+      pidx[k] = MAT[a] * nm + MAT[b];
+    }
+    for (int k = 0; k < m; ++k) {
+      const int j = tl[base + k];
+      const size_t s = s0 + j;
+      L.dx[k] = bdx[j], L.dy[k] = bdy[j], L.dz[k] = bdz[j], L.r2[k] = br2[j];
       L.sx[k] = pshear[s].x, L.sy[k] = pshear[s].y, L.sz[k] = pshear[s].z;
       if constexpr (RM == RollingModel::epsd)
         L.mx[k] = proll[s].x, L.my[k] = proll[s].y, L.mz[k] = proll[s].z;
@@ -254,7 +259,6 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
       L.tax[k] = pTa[s].x, L.tay[k] = pTa[s].y, L.taz[k] = pTa[s].z;
       L.tbx[k] = pTb[s].x, L.tby[k] = pTb[s].y, L.tbz[k] = pTb[s].z;
       L.un[k] = pun[s], L.uel[k] = puel[s];
-      pidx[k] = MAT[a] * nm + MAT[b];
     }
     // one material pair in the chunk (the common case): its parameters are the kernel's constants
     bool uniform = true;
