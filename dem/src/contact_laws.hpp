@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Contact force laws, one inlined function per (normal law, tangential rule, rolling model), chosen once per
-// step by template dispatch (no virtual call per contact). All quantities SI.
+// step by template dispatch (no virtual call per contact). All quantities SI. `eval` has no branch: every
+// case (Coulomb slip or stick, loading or unloading, the CDT limit, the EPSD cap) is a select, so that the
+// pair pass's lane loop vectorises (system_pairs.cpp); a select gives the bits the branch gave.
 //
 // Normal, Hertz-Mindlin (LIGGGHTS `gran model hertz`, normal_model_hertz.h; B1 README):
 //   k_n = 4/3 E* sqrt(R* d),  S_n = 2 E* sqrt(R* d),  gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*),
