@@ -220,12 +220,10 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   constexpr int kSep = 1 << 16;
   int tl[kPairBlock], act[kPairBlock];
   int nt = 0, na = 0;
-  for (int k = 0; k < n; ++k) {
-    if (bt[k]) {
-      tl[nt++] = k, act[na++] = k;
-    } else if (ptouch[s0 + k]) {
-      act[na++] = k | kSep;
-    }
+  for (int k = 0; k < n; ++k) {  // without a branch (whether a slot touches is not predictable)
+    const int t = bt[k], live = t | ptouch[s0 + k];
+    tl[nt] = k, act[na] = t ? k : k | kSep;
+    nt += t, na += live;
   }
   // 3. the touching contacts, kLanes at a time: gather, lanes, scatter
   PairLanes L;
