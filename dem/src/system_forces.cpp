@@ -31,6 +31,7 @@ ForcePass System::force_pass_constants() const {
   const int nw = num_walls();
   fp.L = {.ncls = 1 + nw, .nwalls = nw, .nhooks = static_cast<int>(hooks_.size())};
   fp.phase = analytic_phase();
+  fp.avx2 = simd_path() == SimdPath::avx2;  // chosen here, before the threads start
   if (analytic_) {
     fp.groups = analytic_->group_count();
     if (std::isfinite(analytic_phase_last_))

@@ -112,7 +112,8 @@ struct ForcePass {
   double phase = 0.0;  // of the analytic walls
   // the largest displacement of an analytic surface point since the last pass (inf: none before) [m]
   double surface_move = std::numeric_limits<double>::infinity();
-  int groups = 1;  // the analytic walls' surface groups
+  int groups = 1;     // the analytic walls' surface groups
+  bool avx2 = false;  // the pair pass's lane kernel: the AVX2 build (else SSE2; the same bits)
 };
 
 // What one thread of a force pass keeps: the ledger sums of the block it is working on (A, set per block),

@@ -10,8 +10,10 @@
 // slot order, so the results have the same bits as the scalar pass (and at any thread count). The lane
 // kernel has an SSE2 and an AVX2 build (chosen at run time, set_simd_path); this file is compiled with
 // -ffp-contract=off and neither build uses FMA, so both give the same bits.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
@@ -229,7 +231,7 @@ void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts
   PairLanes L;
   PairLedger G;
   int pidx[kLanes];
-  const bool avx2 = simd_path() == SimdPath::avx2;
+  const bool avx2 = fp.avx2;
   auto* const lanes_uniform = avx2 ? pair_lanes_avx2<Law, true> : pair_lanes_sse2<Law, true>;
   auto* const lanes_mixed = avx2 ? pair_lanes_avx2<Law, false> : pair_lanes_sse2<Law, false>;
   for (int base = 0; base < nt; base += kLanes) {
