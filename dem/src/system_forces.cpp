@@ -31,6 +31,7 @@ ForcePass System::force_pass_constants() const {
   const int nw = num_walls();
   fp.L = {.ncls = 1 + nw, .nwalls = nw, .nhooks = static_cast<int>(hooks_.size())};
   fp.phase = analytic_phase();
+  fp.avx2 = simd_path() == SimdPath::avx2;  // chosen here, before the threads start
   if (analytic_) {
     fp.groups = analytic_->group_count();
     if (std::isfinite(analytic_phase_last_))
@@ -52,128 +53,7 @@ ForceHookView System::force_hook_view(const ForcePass& fp) {
           .setup = fp.setup};
 }
 
-// ---- pass 1a: granule-granule slots [s0, s1)
-template <class Law>
-void System::pair_pass(const ForcePass& fp, size_t s0, size_t s1, ThreadSums& ts) {
-  constexpr RollingModel RM = Law::kRolling;
-  constexpr bool hysteretic = Law::kNormal == NormalLaw::hysteretic;
-  const double dt = fp.dt;
-  const int nm = mats_.size();
-  const Vec3* __restrict X = p_.x.data();
-  const Vec3* __restrict V = p_.v.data();
-  const Vec3* __restrict W = p_.omega.data();
-  const double* __restrict R = p_.radius.data();
-  const double* __restrict M = p_.mass.data();
-  const double* __restrict II = p_.inv_inertia.data();
-  const int* __restrict MAT = p_.material.data();
-  const PairParams* __restrict PC = pconst_.data();
-  // slot arrays as local restrict pointers (stores to the uint8 flags would otherwise force reloads)
-  const int* __restrict pa = pa_.data();
-  const int* __restrict pb = pb_.data();
-  const uint8_t* __restrict pshift = pshift_.data();
-  uint8_t* __restrict ptouch = ptouch_.data();
-  Vec3* __restrict pshear = pshear_.data();
-  Vec3* __restrict proll = proll_.data();
-  Vec3* __restrict pF = pF_.data();
-  Vec3* __restrict pTa = pTa_.data();
-  Vec3* __restrict pTb = pTb_.data();
-  double* __restrict pdmax = pdmax_.data();
-  double* __restrict pun = pun_.data();
-  double* __restrict puel = puel_.data();
-  double* __restrict pdiss = pdiss_.data();
-  const Vec3* __restrict SH = shifts_.data();
-  // previous rolling torque on a: EPSD stores it; CDT recovers it from the stored torques,
-  // T_a = -c_a t + M, T_b = -c_b t - M  =>  M = (c_b T_a - c_a T_b)/(c_a + c_b), with this step's lever
-  // arms (exact total dissipation; only the rolling/slip split carries an O(dt) error for CDT)
-  auto prev_roll = [&](size_t s, double ca, double cb) -> Vec3 {
-    if constexpr (RM == RollingModel::epsd) return proll[s];
-    if constexpr (RM == RollingModel::cdt) return (1.0 / (ca + cb)) * (cb * pTa[s] - ca * pTb[s]);
-    return Vec3{};
-  };
-  ContactState st;
-  // register accumulators, stored into this thread's block after the loop
-  double acc_n = 0.0, acc_slip = 0.0, acc_roll = 0.0, acc_damp = 0.0, acc_el = 0.0, acc_touch = 0.0;
-  for (size_t s = s0; s < s1; ++s) {
-    const int a = pa[s], b = pb[s];
-    Vec3 d = X[a] - X[b];
-    if (pshift[s] != kNoShift) d -= SH[pshift[s]];
-    const double r2 = dot(d, d);
-    const double rs = R[a] + R[b];
-    if (r2 >= rs * rs) {
-      if (!ptouch[s]) continue;
-      // 1. separated: the last half of the work, then forget the history (keep the dissipation)
-      const Vec3 en = (1.0 / std::sqrt(r2)) * d;
-      const Vec3 vr = V[a] - V[b], wrel = W[a] - W[b];
-      const double Wt = 0.5 * dt * (dot(pF[s], vr) + dot(pTa[s], W[a]) + dot(pTb[s], W[b]));
-      const ContactDissipation D =
-          separated(dt, Wt, pF[s], en, vr, prev_roll(s, R[a], R[b]), wrel, pun[s], puel[s]);
-      if (!fp.setup) {
-        acc_n += D.normal;
-        acc_slip += D.tangential;
-        acc_roll += D.rolling;
-        pdiss[s] += D.total();
-      }
-      ptouch[s] = 0, pshear[s] = {}, pF[s] = {}, pTa[s] = {}, pTb[s] = {};
-      if constexpr (RM == RollingModel::epsd) proll[s] = {};
-      pun[s] = 0.0, puel[s] = 0.0;
-      if constexpr (hysteretic) pdmax[s] = 0.0;
-      continue;
-    }
-    // 2. touching: the contact law
-    const double r = std::sqrt(r2);
-    const Vec3 en = (1.0 / r) * d;
-    const double delta = rs - r;
-    const bool pinched =
-        delta > fp.watch * std::min(R[a], R[b]) &&
-        ts.watch_overlap(fp, delta, std::min(R[a], R[b]), 0, static_cast<long long>(s), a, b);
-    st.shear = pshear[s];
-    if constexpr (RM == RollingModel::epsd) st.roll = proll[s];
-    st.dmax = hysteretic ? pdmax[s] : 0.0;
-    ContactIn in;
-    in.en = en, in.delta = delta, in.vr = V[a] - V[b];
-    in.cri = R[a] - 0.5 * delta, in.crj = R[b] - 0.5 * delta;
-    in.wa = W[a], in.wb = W[b];
-    in.rstar = R[a] * R[b] / rs;
-    in.mstar = M[a] * M[b] / (M[a] + M[b]);
-    in.inv_i = II[a] + II[b];
-    const ContactOut o = Law::eval(in, PC[MAT[a] * nm + MAT[b]], fp.law, st);
-    const Vec3 tq = cross(en, o.ft);
-    const Vec3 F = o.fn * en + o.ft;
-    const Vec3 Ta = -in.cri * tq + o.mroll, Tb = -in.crj * tq - o.mroll;
-    // 3. ledger: trapezoid work of this contact on its partners, minus the change of stored energy
-    if (!fp.setup) {
-      const Vec3 wrel = in.wa - in.wb;
-      const double Wt =
-          0.5 * dt * (dot(pF[s] + F, in.vr) + dot(pTa[s] + Ta, in.wa) + dot(pTb[s] + Tb, in.wb));
-      const ContactDissipation D =
-          touched(dt, Wt, pF[s], o.fn, en, in.vr, prev_roll(s, in.cri, in.crj) + o.mroll, wrel, o.un, o.ut,
-                  o.ur, pun[s], puel[s], o.ur_old);
-      acc_n += D.normal;
-      acc_damp += o.tangential_damping;
-      acc_slip += D.tangential - o.tangential_damping;
-      acc_roll += D.rolling;
-      pdiss[s] += D.total();
-      if (pinched) ts.A[fp.L.pinch(0)] += D.total();
-    }
-    puel[s] = o.un + o.ut + o.ur;
-    acc_el += puel[s];
-    // 4. the new state of the slot
-    pun[s] = o.un;
-    acc_touch += 1.0;
-    pshear[s] = st.shear;
-    if constexpr (RM == RollingModel::epsd) proll[s] = o.mroll;
-    if constexpr (hysteretic) pdmax[s] = st.dmax;
-    pF[s] = F, pTa[s] = Ta, pTb[s] = Tb, ptouch[s] = 1;
-  }
-  double* A = ts.A;
-  const AccLayout& L = fp.L;
-  A[L.diss(0, Law::kNormalMechanism)] += acc_n;
-  A[L.diss(0, kTangentialSlip)] += acc_slip;
-  A[L.diss(0, kRolling)] += acc_roll;
-  A[L.diss(0, kDamping)] += acc_damp;
-  A[L.elastic()] += acc_el;
-  A[L.touching()] += acc_touch;
-}
+// ---- pass 1a, the pair pass: system_pairs.cpp
 
 // The surface groups of sphere p to query in this pass: those whose gap bound, less this step's motion of
 // the sphere (|v| dt at the mid-step velocity) and of the surfaces, is no longer > 0. G = fp.groups.
