@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Validation study: the full 30 mm test stand (cases/test_stand_30mm.yaml) at steady state, issue 19.
+
+Six operating points, 36, 100 and 164 bar x 150 and 640 rpm, each run until stationary
+(feed_run.until: stationary: the window opens once 4 revolutions are steady, the run stops once the window
+is steady with standard errors below 3 %; docs/feed-section.md#run-until-stationary). The first point starts
+from the case's compacted fill; each later one starts from the nearest finished point (`--start-from`,
+docs/restart.md#warm-start; distance in log pressure and speed). Also at 36 bar and 150 rpm the seed's EDEM
+force field, `back_pressure_by: zone` with `zone_force: limited` and `full`, each from a fresh start (another
+outlet is another machine: no warm start across it).
+
+Resumable: a point with a summary is done; a point with a checkpoint and no summary (killed) continues with
+`--restart`. Each finished point's summary.json is copied to validation/report/test_stand/NAME.json (small),
+from which the page validation/report/test_stand.md and test_stand.png are written; `--page` writes them
+from those copies alone, without running anything.
+
+Usage: /usr/bin/python3 validation/test_stand/run.py [--bin build/app/granutherm] [-j 2]
+       [--work out/validation/test_stand] [--only p36_n150,...] [--page] [--dry-run]
+Cost: measured per point on the page (wall time); the first fresh start is the largest.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CASE = os.path.join(ROOT, "cases/test_stand_30mm.yaml")
+REPORT = os.path.join(ROOT, "validation/report")
+KEEP = os.path.join(REPORT, "test_stand")
+
+PLATE = [(p, n) for n in (150, 640) for p in (36, 100, 164)]
+ZONES = ["limited", "full"]
+
+
+def name(p, n, outlet="plate"):
+    return f"p{p}_n{n}" + ("" if outlet == "plate" else f"_zone_{outlet}")
+
+
+def sets(p, n, outlet="plate"):
+    s = [f"outlet.back_pressure={p} bar", f"screw.speed={n} rpm"]
+    if outlet != "plate":
+        s += ["outlet.back_pressure_by=zone", f"outlet.zone_force={outlet}"]
+    return s
+
+
+def nearest_finished(p, n, work):
+    best, dist = None, math.inf
+    for q, m in PLATE:
+        if (q, m) == (p, n) or not os.path.exists(os.path.join(work, name(q, m), "summary.json")):
+            continue
+        d = (math.log(p / q)) ** 2 + ((n - m) / 490.0) ** 2
+        if d < dist:
+            best, dist = (q, m), d
+    return best
+
+
+def run_point(a, p, n, outlet):
+    out = os.path.join(a.work, name(p, n, outlet))
+    if os.path.exists(os.path.join(out, "summary.json")):
+        return out
+    cmd = [a.bin, "run", CASE, "-o", out, "-j", a.j, "-q"]
+    for s in sets(p, n, outlet):
+        cmd += ["--set", s]
+    if os.path.exists(os.path.join(out, "checkpoint.bin")):
+        cmd += ["--restart", os.path.join(out, "checkpoint.bin")]
+    elif outlet == "plate" and (src := nearest_finished(p, n, a.work)):
+        cmd += ["--start-from", os.path.join(a.work, name(*src), "checkpoint.bin")]
+    print(" ".join(cmd), flush=True)
+    if a.dry_run:
+        return None
+    subprocess.run(cmd, check=False)
+    if os.path.exists(os.path.join(out, "summary.json")):
+        os.makedirs(KEEP, exist_ok=True)
+        shutil.copy(os.path.join(out, "summary.json"), os.path.join(KEEP, name(p, n, outlet) + ".json"))
+    return out
+
+
+def fmt_se(s, key, se_key, scale=1.0, digits=3):
+    if key not in s:
+        return "-"
+    v = s[key] * scale
+    return f"{v:.{digits}g} ± {s[se_key] * scale:.2g}" if se_key in s else f"{v:.{digits}g}"
+
+
+def page():
+    rows = []
+    for p, n in PLATE:
+        rows.append((name(p, n), p, n, "plate"))
+    for z in ZONES:
+        rows.append((name(36, 150, z), 36, 150, f"zone {z}"))
+    lines = ["# The full 30 mm test stand at steady state (issue 19)", "",
+             "Written by `validation/test_stand/run.py` from the summaries in validation/report/test_stand/. "
+             "Every number is a window mean with its standard error (revolutions as batch means); "
+             "**stationary** says whether the window passed every criterion of docs/feed-section.md#run-until-"
+             "stationary. A point not yet run says so.", "",
+             "| point | outlet | stationary | window [rev] | ended by | throughput [kg/h] | torque [N m] | "
+             "drive power [W] | specific [J/g] | block flow [kg/h, W] | wall time [min] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    split_lines, heat_lines = [], []
+    for nm, p, n, outlet in rows:
+        f = os.path.join(KEEP, nm + ".json")
+        if not os.path.exists(f):
+            lines.append(f"| {p} bar, {n} rpm | {outlet} | not run yet | | | | | | | | |")
+            continue
+        s = json.load(open(f))
+        st = s.get("stationarity", {})
+        bf = s.get("block_flow", {})
+        bft = (f"{bf['throughput_kg_per_h']:.3g}, {bf['drive_power_W']:.3g}" if bf.get("can_build_pressure")
+               else "stalls")
+        lines.append(
+            f"| {p} bar, {n} rpm | {outlet} | {'yes' if st.get('stationary') else '**no**'} | "
+            f"{st.get('revolutions_in_window', 0)} | {st.get('ended_by', '-')} | "
+            f"{fmt_se(s, 'throughput_kg_per_h', 'throughput_std_error_kg_per_h')} | "
+            f"{fmt_se(s, 'torque_Nm', 'torque_std_error_Nm')} | {fmt_se(s, 'drive_power_W', 'drive_power_std_error_W')} | "
+            f"{fmt_se(s, 'specific_drive_power_J_per_g', 'specific_drive_power_std_error_J_per_g')} | {bft} | "
+            f"{s.get('wall_time_s', 0) / 60:.1f} |")
+        part = s.get("power_by_partner_W", {})
+        split_lines.append(f"| {p} bar, {n} rpm, {outlet} | " + " | ".join(
+            f"{part.get(k, 0):.3g}" for k in ("barrel", "screw_root", "screw_flight", "granule", "outlet_plate")) + " |")
+        if "thermocouples" in s:
+            tcs = ", ".join(f"{t['name']} {t['T_degC']:.2f}" for t in s["thermocouples"])
+            eb = s.get("enthalpy_balance_W", {})
+            heat_lines.append(
+                f"| {p} bar, {n} rpm, {outlet} | {tcs} | {s.get('barrel_heat_flow_W', 0):.3g} / "
+                f"{s.get('barrel_heat_flow_thermocouples_W', 0):.3g} | {s.get('granule_outlet_T_mean_degC', 0):.2f} | "
+                f"{s.get('water_bath', {}).get('T_mix_degC', 0):.3f} | {100 * eb.get('residual_rel', 0):.2f} % |")
+    lines += ["", "## Power by partner [W]", "", "| point | barrel | screw root | screw flight | granule | plate |",
+              "|---|---|---|---|---|---|"] + split_lines
+    lines += ["", "## Heat", "", "| point | thermocouples [degC] | barrel heat flow, model / 3 pairs [W] | "
+              "granule outlet [degC] | T_mix [degC] | enthalpy balance residual |", "|---|---|---|---|---|---|"] + heat_lines
+    os.makedirs(REPORT, exist_ok=True)
+    with open(os.path.join(REPORT, "test_stand.md"), "w") as out:
+        out.write("\n".join(lines) + "\n")
+    print("wrote", os.path.join(REPORT, "test_stand.md"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build/app/granutherm"))
+    ap.add_argument("--work", default=os.path.join(ROOT, "out/validation/test_stand"))
+    ap.add_argument("-j", default="2")
+    ap.add_argument("--only", default="", help="comma-separated point names (p36_n150, p36_n150_zone_full, ...)")
+    ap.add_argument("--page", action="store_true", help="only write the page from the kept summaries")
+    ap.add_argument("--dry-run", action="store_true")
+    a = ap.parse_args()
+    if not a.page:
+        only = set(x for x in a.only.split(",") if x)
+        for p, n in PLATE:
+            if not only or name(p, n) in only:
+                run_point(a, p, n, "plate")
+        for z in ZONES:
+            if not only or name(36, 150, z) in only:
+                run_point(a, 36, 150, z)
+    page()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
