@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "feed_section.hpp"
@@ -271,9 +272,16 @@ void FeedSection::write_series() {
 }
 
 void FeedSection::report_progress() {
-  if (progress)
-    progress->update(sys.time() - st.t_origin, fmt::format("{} granules, {} left, torque {:.3g} N m", granules_in(sys),
-                                             st.left_total, drive_torque()));
+  if (!progress) return;
+  // with until: stationary, where the judgement stands: settling, or the window's whole revolutions so far
+  const std::string where =
+      !until_stationary ? std::string()
+      : st.measuring
+          ? fmt::format(", window {} rev", static_cast<long long>(st.revolutions.size()) - st.window_rev)
+          : fmt::format(", settling (rev {})", st.revolutions.size());
+  progress->update(sys.time() - st.t_origin,
+                   fmt::format("{} granules, {} left, torque {:.3g} N m{}", granules_in(sys), st.left_total,
+                               drive_torque(), where));
 }
 
 // After the loop: the last checkpoint, the last, partial heat window, the last frame, the outlet log;
