@@ -111,6 +111,7 @@ outlet:
   back_pressure_by: plate         # the stand's spring-loaded cone: a force-controlled plate beyond the flight; `zone`: the seed's EDEM force field, for comparing with the seed (docs/feed-section.md#which-outlet)
   plate:
     chamber_length: 8 mm          # flight end to the plate's seat (the space between screw tip and cone)
+    max_speed: 0.5 m/s            # the servo's speed limit (docs/feed-section.md): fast against the opening the throughput needs
     max_opening: 8 mm             # the cone's stroke: with 4 mm the plate sat on its stop from 1.6 s on (opening 3.94 mm mean, 1772 N against the set 1525 N)
   zone_length: 30 mm              # one lead (back_pressure_by: zone)
   zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
