@@ -118,13 +118,10 @@ void print_inputs(const BathOptions& o, const std::string& label, double m_g, co
   fmt::print("  heat loss      {:.6g} J (+ = lost from granules + water + vessel)\n", b.heat_loss);
 }
 
-// `--run OUT`: the bath of a finished feed run with heat, from its summary.json (granule c_p(T), outlet
-// temperature, throughput, the case's bath) and, with --population window, its outlet log (the DEM window's
-// granules with their own temperatures, scaled to the collected mass). Options given override the run's bath.
-int run_bath_of_run(const BathOptions& o) {
-  const std::filesystem::path dir(o.run_dir);
-  const std::filesystem::path file = dir / "summary.json";
-  if (!std::filesystem::exists(file)) bad("--run", o.run_dir, "a run's output folder with summary.json");
+// The summary.json of a finished feed run with heat that conveyed (--run), or exit 2 naming the folder.
+io::Json run_summary(const std::string& run_dir) {
+  const std::filesystem::path file = std::filesystem::path(run_dir) / "summary.json";
+  if (!std::filesystem::exists(file)) bad("--run", run_dir, "a run's output folder with summary.json");
   io::Json s;
   try {
     s = io::read_json_file(file);
@@ -132,15 +129,29 @@ int run_bath_of_run(const BathOptions& o) {
     bad("--run", file.string(), std::string("a readable summary.json: ") + e.what());
   }
   if (!s.contains("water_bath") || !s.contains("heat") || !s.at("heat").contains("granule_cp"))
-    bad("--run", o.run_dir, "a feed-section run with heat that conveyed (its summary has `water_bath`)");
-  const auto& wb = s.at("water_bath");
+    bad("--run", run_dir, "a feed-section run with heat that conveyed (its summary has `water_bath`)");
+  return s;
+}
+
+// The granules' c_p(T) the run used (its summary's heat.granule_cp table).
+thermal::EnthalpyCurve run_granule_curve(const io::Json& s) {
   const auto& cpj = s.at("heat").at("granule_cp");
   std::vector<double> T, v;
   for (const auto& x : cpj.at("temperatures_K").as_array()) T.push_back(x.as_double());
   for (const auto& y : cpj.at("values_J_per_kg_K").as_array()) v.push_back(y.as_double());
-  const thermal::EnthalpyCurve g(T.size() == 1 ? thermal::PiecewiseLinearTable::constant(v[0], "run c_p")
-                                               : thermal::PiecewiseLinearTable(T, v, "run c_p"),
-                                 kC);
+  return {T.size() == 1 ? thermal::PiecewiseLinearTable::constant(v[0], "run c_p")
+                        : thermal::PiecewiseLinearTable(T, v, "run c_p"),
+          kC};
+}
+
+// `--run OUT`: the bath of a finished feed run with heat, from its summary.json (granule c_p(T), outlet
+// temperature, throughput, the case's bath) and, with --population window, its outlet log (the DEM window's
+// granules with their own temperatures, scaled to the collected mass). Options given override the run's bath.
+int run_bath_of_run(const BathOptions& o) {
+  const std::filesystem::path dir(o.run_dir);
+  const io::Json s = run_summary(o.run_dir);
+  const auto& wb = s.at("water_bath");
+  const thermal::EnthalpyCurve g = run_granule_curve(s);
   const thermal::EnthalpyCurve w = coupling::water_enthalpy();
   coupling::WaterBath b;
   b.T_water0 = o.water_T.empty()
@@ -213,17 +224,8 @@ int run_bath_design(const BathOptions& o) {
   std::string label;
   thermal::EnthalpyCurve g{thermal::PiecewiseLinearTable::constant(1.0, "none"), kC};
   if (!o.run_dir.empty()) {
-    const io::Json s = io::read_json_file(std::filesystem::path(o.run_dir) / "summary.json");
-    if (!s.contains("water_bath") || !s.contains("heat") || !s.at("heat").contains("granule_cp"))
-      bad("--run", o.run_dir, "a feed-section run with heat that conveyed (its summary has `water_bath`)");
-    std::vector<double> T, v;
-    for (const auto& x : s.at("heat").at("granule_cp").at("temperatures_K").as_array())
-      T.push_back(x.as_double());
-    for (const auto& y : s.at("heat").at("granule_cp").at("values_J_per_kg_K").as_array())
-      v.push_back(y.as_double());
-    g = thermal::EnthalpyCurve(T.size() == 1 ? thermal::PiecewiseLinearTable::constant(v[0], "run c_p")
-                                             : thermal::PiecewiseLinearTable(T, v, "run c_p"),
-                               kC);
+    const io::Json s = run_summary(o.run_dir);
+    g = run_granule_curve(s);
     label = "the run's c_p(T)";
     in.mass_flow = s.at("throughput_kg_per_h").as_double() / 3600.0;
     in.granule_T = s.at("granule_outlet_T_mean_degC").as_double() + kC;
