@@ -27,6 +27,7 @@
 
 #include "granutherm/io/h5.hpp"
 #include "granutherm/io/json.hpp"
+#include "support/feed_summary.hpp"
 #include "support/run_binary.hpp"
 
 namespace fs = std::filesystem;
@@ -61,28 +62,8 @@ std::string text_of(const fs::path& p) {
   return ss.str();
 }
 
-// The summary without what may differ between a straight run and a continued one: wall time, speed and
-// the thread count, and for an extended run the torque's stationarity test (its bins so far are re-binned,
-// docs/restart.md).
 std::string answers(const fs::path& out, bool extended) {
-  gt::io::Json s = gt::io::read_json_file(out / "summary.json");
-  s.as_object().erase(
-      std::remove_if(s.as_object().begin(), s.as_object().end(),
-                     [](const auto& kv) { return kv.first == "wall_time_s" || kv.first == "threads"; }),
-      s.as_object().end());
-  if (s.contains("heat")) {  // CVODES' counters: a restart builds a fresh instance (one rebuild fewer)
-    auto& h = s["heat"].as_object();
-    h.erase(std::remove_if(h.begin(), h.end(), [](const auto& kv) { return kv.first == "integrator"; }),
-            h.end());
-  }
-  auto& f = s["feed_section"].as_object();
-  f.erase(std::remove_if(f.begin(), f.end(),
-                         [&](const auto& kv) {
-                           return kv.first == "dem_particle_steps_per_s" ||
-                                  (extended && kv.first == "torque_stationarity_Nm");
-                         }),
-          f.end());
-  return s.dump();
+  return gt::test::comparable_summary(out, extended);
 }
 
 void expect_same_answers(const fs::path& straight, const fs::path& continued, bool extended) {

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "granutherm/io/json.hpp"
+#include "support/feed_summary.hpp"
 #include "support/run_binary.hpp"
 
 namespace fs = std::filesystem;
@@ -39,20 +40,6 @@ gt::test::Result run(const fs::path& out, const std::string& extra) {
 
 gt::io::Json summary(const fs::path& out) {
   return gt::io::read_json_file(out / "summary.json");
-}
-
-// the summary without the wall time, speed and thread count
-std::string answers(const fs::path& out) {
-  gt::io::Json s = summary(out);
-  auto& o = s.as_object();
-  o.erase(std::remove_if(o.begin(), o.end(),
-                         [](const auto& kv) { return kv.first == "wall_time_s" || kv.first == "threads"; }),
-          o.end());
-  auto& f = s["feed_section"].as_object();
-  f.erase(std::remove_if(f.begin(), f.end(),
-                         [](const auto& kv) { return kv.first == "dem_particle_steps_per_s"; }),
-          f.end());
-  return s.dump();
 }
 
 }  // namespace
@@ -123,6 +110,6 @@ TEST(UntilStationary, ContinuesBitIdenticallyAcrossARestart) {
   ASSERT_EQ(c.code, 0) << c.output;
   EXPECT_EQ(summary(straight).at("simulated_time_s").as_double(),
             summary(part).at("simulated_time_s").as_double());
-  EXPECT_EQ(answers(straight), answers(part));
+  EXPECT_EQ(gt::test::comparable_summary(straight, false), gt::test::comparable_summary(part, false));
   fs::remove_all(straight), fs::remove_all(part);
 }

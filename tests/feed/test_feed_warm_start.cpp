@@ -15,6 +15,7 @@
 #include <string>
 
 #include "granutherm/io/json.hpp"
+#include "support/feed_summary.hpp"
 #include "support/run_binary.hpp"
 
 namespace fs = std::filesystem;
@@ -47,23 +48,6 @@ fs::path start_state(const std::string& case_file = kCase) {
       case_file);
   EXPECT_EQ(r.code, 0) << r.output;
   return a;
-}
-
-std::string without_wall_time(const fs::path& out) {
-  gt::io::Json s = summary(out);
-  auto& o = s.as_object();
-  o.erase(std::remove_if(o.begin(), o.end(),
-                         [](const auto& kv) { return kv.first == "wall_time_s" || kv.first == "threads"; }),
-          o.end());
-  auto& f = s["feed_section"].as_object();
-  // an extended run re-bins the torque's halves test (docs/restart.md)
-  f.erase(std::remove_if(f.begin(), f.end(),
-                         [](const auto& kv) {
-                           return kv.first == "dem_particle_steps_per_s" ||
-                                  kv.first == "torque_stationarity_Nm";
-                         }),
-          f.end());
-  return s.dump();
 }
 
 const std::string kWarm =
@@ -113,7 +97,7 @@ TEST(WarmStart, AWarmStartedRunContinuesBitIdenticallyAcrossARestart) {
       run(part, kWarm + "--set 'feed_run.duration=0.15 s' --restart " + (part / "checkpoint.bin").string());
   ASSERT_EQ(c.code, 0) << c.output;
   EXPECT_NEAR(summary(part).at("simulated_time_s").as_double(), 0.52, 1e-5);
-  EXPECT_EQ(without_wall_time(straight), without_wall_time(part));
+  EXPECT_EQ(gt::test::comparable_summary(straight, true), gt::test::comparable_summary(part, true));
   fs::remove_all(a), fs::remove_all(straight), fs::remove_all(part);
 }
 
