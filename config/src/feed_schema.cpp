@@ -301,6 +301,30 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
     if (!(c.si("barrel.grooves.width") < gap))
       c.fail("barrel.grooves.width",
              fmt::format("grooves would overlap: width must be below {:.4g} mm", gap * 1e3));
+    // An axial groove at an edge of the hopper window runs under the hopper's side wall, which the model's
+    // plane walls cannot represent (a granule in it would meet the wall's plane): every groove must be inside
+    // the window or clear of its edges by its half width and a granule radius. Grooves are at lab angles
+    // 2 pi k / count from +x (k = 0 ...); the window spans pi/2 +- half its opening.
+    if (c.text("barrel.grooves.kind") == "axial") {
+      const int n = static_cast<int>(c.integer("barrel.grooves.count"));
+      const double Rb = 0.5 * D + c.si("screw.flight_clearance");
+      const double half = 0.5 * c.si("barrel.hopper_opening_angle");
+      const double r_max = 0.5 * c.si("granules.diameter") * (1.0 + c.si("granules.diameter_limit"));
+      const double reach = 0.5 * c.si("barrel.grooves.width") / Rb + r_max / Rb;
+      for (int k = 0; k < n; ++k) {
+        const double th = 2 * std::numbers::pi * k / n;
+        for (double edge : {0.5 * std::numbers::pi - half, 0.5 * std::numbers::pi + half})
+          if (std::abs(th - edge) < reach)
+            c.fail(
+                "barrel.grooves.count",
+                fmt::format("groove {} at {:.4g} deg lies on the hopper window's edge at {:.4g} deg (within "
+                            "{:.3g} deg: half its width and a granule radius), where it would run under "
+                            "the hopper's side wall; choose a count that puts every groove inside the "
+                            "window or clear of its edges (with this opening, e.g. {})",
+                            k, th * 180 / std::numbers::pi, edge * 180 / std::numbers::pi,
+                            reach * 180 / std::numbers::pi, n == 8 ? "6 or 10" : "another count"));
+      }
+    }
   }
 }
 
