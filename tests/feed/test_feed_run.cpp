@@ -310,3 +310,19 @@ TEST(FeedRun, CheckTakesAGroovedBushAsAnEffectiveBarrelFriction) {
   EXPECT_NE(smooth.output.find("f_barrel 0.35,"), std::string::npos) << smooth.output;
   EXPECT_NE(grooved.output.find("f_barrel 0.357,"), std::string::npos) << grooved.output;
 }
+
+// An axial groove on the hopper window's edge would run under the hopper's side wall: with the 90 deg
+// opening, 8 grooves (at 45 and 135 deg) are refused naming the key, 6 are not.
+TEST(FeedRun, CheckRefusesAGrooveOnTheHopperWindowsEdge) {
+  const std::string kase = std::string(GT_SOURCE_DIR) + "/tests/data/cases/feed_30mm_check.yaml";
+  auto grooves = [](int n) {
+    return " --set barrel.grooves.kind=axial --set barrel.grooves.count=" + std::to_string(n) +
+           " --set 'barrel.grooves.width=3 mm' --set 'barrel.grooves.depth=2 mm' --set "
+           "'barrel.grooves.length=135 mm'";
+  };
+  const gt::test::Result eight = gt::test::run_granutherm("check " + kase + grooves(8));
+  EXPECT_EQ(eight.code, 2) << eight.output;
+  EXPECT_NE(eight.output.find("barrel.grooves.count"), std::string::npos) << eight.output;
+  EXPECT_NE(eight.output.find("window's edge at 45 deg"), std::string::npos) << eight.output;
+  EXPECT_EQ(gt::test::run_granutherm("check " + kase + grooves(6)).code, 0);
+}
