@@ -311,18 +311,29 @@ void check_feed(const ResolvedCase& c, const std::string& /*section*/) {
       const double half = 0.5 * c.si("barrel.hopper_opening_angle");
       const double r_max = 0.5 * c.si("granules.diameter") * (1.0 + c.si("granules.diameter_limit"));
       const double reach = 0.5 * c.si("barrel.grooves.width") / Rb + r_max / Rb;
-      for (int k = 0; k < n; ++k) {
+      const double edges[2] = {0.5 * std::numbers::pi - half, 0.5 * std::numbers::pi + half};
+      // the first groove on an edge for `count` grooves, or -1
+      auto on_edge = [&](int count) {
+        for (int k = 0; k < count; ++k)
+          for (double edge : edges)
+            if (std::abs(2 * std::numbers::pi * k / count - edge) < reach) return k;
+        return -1;
+      };
+      if (const int k = on_edge(n); k >= 0) {
+        std::string fits;
+        for (int m = 1; m <= 64; ++m)
+          if (on_edge(m) < 0 && std::numbers::pi * 2 * Rb / m > c.si("barrel.grooves.width"))
+            fits += (fits.empty() ? "" : ", ") + std::to_string(m);
         const double th = 2 * std::numbers::pi * k / n;
-        for (double edge : {0.5 * std::numbers::pi - half, 0.5 * std::numbers::pi + half})
-          if (std::abs(th - edge) < reach)
-            c.fail(
-                "barrel.grooves.count",
-                fmt::format("groove {} at {:.4g} deg lies on the hopper window's edge at {:.4g} deg (within "
-                            "{:.3g} deg: half its width and a granule radius), where it would run under "
-                            "the hopper's side wall; choose a count that puts every groove inside the "
-                            "window or clear of its edges (with this opening, e.g. {})",
-                            k, th * 180 / std::numbers::pi, edge * 180 / std::numbers::pi,
-                            reach * 180 / std::numbers::pi, n == 8 ? "6 or 10" : "another count"));
+        const double edge = std::abs(th - edges[0]) < reach ? edges[0] : edges[1];
+        c.fail(
+            "barrel.grooves.count",
+            fmt::format("groove {} at {:.4g} deg lies on the hopper window's edge at {:.4g} deg (within "
+                        "{:.3g} deg: half its width and a granule radius), where it would run under the "
+                        "hopper's side wall; counts that put every groove inside the window or clear of its "
+                        "edges here: {}",
+                        k, th * 180 / std::numbers::pi, edge * 180 / std::numbers::pi,
+                        reach * 180 / std::numbers::pi, fits.empty() ? "none" : fits));
       }
     }
   }
