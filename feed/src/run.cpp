@@ -164,9 +164,10 @@ void FeedSection::add_hopper() {
   const double front_from = rounded ? geo.hopper_end_wall_radius() : Rb;
   auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name, double from) {
     dem::Wall w = dem::Wall::plane(point, normal, hopper_mat, name);
-    // outside the bore radius, and not beyond the hopper's length: a granule in a groove downstream (rho >
-    // R_b too) is no hopper granule, nor one in the plate's gap
-    w.mask = {.outside_radius = from, .max_z = L_open + extent};
+    // outside the bore radius, and with the centre within the hopper's length: a hopper granule never has its
+    // centre beyond the front wall's plane z = L_open, while a granule in a groove downstream (rho > R_b too,
+    // above the axis) or in the plate's gap does
+    w.mask = {.outside_radius = from, .max_z = L_open};
     hopper_walls.push_back(sys.add_wall(w));
   };
   hopper_wall({half_w, 0, 0}, {-1, 0, 0}, "hopper_side_right", side_from);
