@@ -187,6 +187,16 @@ std::vector<std::string> feed_fit_warnings(const ResolvedCase& c) {
                     "they stand above the flight tips, touch root and bore at once and jam in any "
                     "pinch; the block-flow baseline does not apply",
                     mm(f.largest[0]), mm(h)));
+  // a granule partly in a groove stands into the bore, where the flight's tip passes at the clearance: rigid
+  // granules wedge there (measured on the quickstart's machine with 4 grooves 2 mm deep: pinches of 54 % at
+  // the flight, a third of its dissipation, the ledger off by 3e-3; 4.5 mm deep: clean)
+  if (c.has_section("barrel.grooves") && c.si("barrel.grooves.depth") < f.largest[0])
+    w.push_back(
+        fmt::format("the grooves (barrel.grooves.depth {}) are shallower than the largest granule ({}): "
+                    "a granule in a groove stands into the bore, the flight's tip wedges it at each "
+                    "pass (pinches, and the energy ledger loses closure); make them deeper than a "
+                    "granule, or read the pinch report",
+                    mm(c.si("barrel.grooves.depth")), mm(f.largest[0])));
   const double window = std::min(f.window_length, f.window_width);
   if (window < kArchingDiameters * f.largest[1])
     w.push_back(

@@ -62,7 +62,7 @@ constexpr int kShiftCodes = 27;
 GT_CKPT_SIZE(System, 3152);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
-GT_CKPT_SIZE(Wall, 216);
+GT_CKPT_SIZE(Wall, 224);  // + mask.max_abs_x: configuration from the case, not written (system.hpp)
 GT_CKPT_SIZE(SystemConfig, 152);
 GT_CKPT_SIZE(Box, 56);
 GT_CKPT_SIZE(ContactModel, 24);

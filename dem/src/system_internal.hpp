@@ -40,7 +40,8 @@ inline double plane_distance(const Wall& W, const Vec3& x) {
   if (W.mask.outside_radius > 0.0) {
     const Vec3 foot = x - d * W.normal;
     const double r = W.mask.outside_radius;
-    if (!(foot.y > 0.0 && foot.x * foot.x + foot.y * foot.y > r * r) || x.z > W.mask.max_z)
+    if (!(foot.y > 0.0 && foot.x * foot.x + foot.y * foot.y > r * r) || x.z > W.mask.max_z ||
+        std::abs(foot.x) > W.mask.max_abs_x)
       return std::numeric_limits<double>::infinity();
   }
   return d;

@@ -162,18 +162,21 @@ void FeedSection::add_hopper() {
   const bool rounded = fg.hopper.edge_radius_m > 0.0;
   const double side_from = rounded ? geo.hopper_side_wall_radius() : Rb;
   const double front_from = rounded ? geo.hopper_end_wall_radius() : Rb;
-  auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name, double from) {
+  auto hopper_wall = [&](dem::Vec3 point, dem::Vec3 normal, const char* name, double from,
+                         double max_abs_x = 1e300) {
     dem::Wall w = dem::Wall::plane(point, normal, hopper_mat, name);
     // outside the bore radius, and with the centre within the hopper's length: a hopper granule never has its
     // centre beyond the front wall's plane z = L_open, while a granule in a groove downstream (rho > R_b too,
     // above the axis) or in the plate's gap does
-    w.mask = {.outside_radius = from, .max_z = L_open};
+    w.mask = {.outside_radius = from, .max_z = L_open, .max_abs_x = max_abs_x};
     hopper_walls.push_back(sys.add_wall(w));
   };
   hopper_wall({half_w, 0, 0}, {-1, 0, 0}, "hopper_side_right", side_from);
   hopper_wall({-half_w, 0, 0}, {1, 0, 0}, "hopper_side_left", side_from);
-  hopper_wall({0, 0, 0}, {0, 0, 1}, "hopper_back", Rb);
-  hopper_wall({0, 0, L_open}, {0, 0, -1}, "hopper_front", front_from);
+  // the back and front walls span the window's chord only: a granule in a groove of the bore beside the
+  // window (outside the bore radius, above the axis) is not in the hopper
+  hopper_wall({0, 0, 0}, {0, 0, 1}, "hopper_back", Rb, half_w);
+  hopper_wall({0, 0, L_open}, {0, 0, -1}, "hopper_front", front_from, half_w);
   hopper_walls.push_back(
       sys.add_wall(dem::Wall::plane({0, Rb + hopper_h, 0}, {0, -1, 0}, hopper_mat, "hopper_lid")));
 }

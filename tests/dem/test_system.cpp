@@ -496,3 +496,24 @@ TEST(ServoWall, StopsAtItsSeatAndItsTravelLimitExactly) {
   EXPECT_THROW(Wall::plane({0, 0, 0.1}, {0, 0, -1}, 1).with_servo(1.0, 1.0).with_servo_stops(-0.09, 0.0),
                std::invalid_argument);
 }
+
+// A plane wall's mask (Wall::Mask): the plane acts only where the foot of the centre is outside
+// outside_radius at y > 0, the centre's z is at most max_z and the foot's |x| at most max_abs_x (the hopper's
+// back and front walls span the window's chord: a granule in a groove beside the window is not in the
+// hopper). A sphere 0.2 mm into the plane z = 0.01 (normal -z) feels it only inside all three.
+TEST(WallMask, ActsOnlyInsideRadiusZAndHalfWidth) {
+  auto force_on = [](Vec3 x, double max_z) {
+    System s(open_config(1e-7), two_materials(0.5, 0.3, 0.0));
+    Wall w = Wall::plane({0, 0, 0.01}, {0, 0, -1}, 1, "front");
+    w.mask = {.outside_radius = 0.015, .max_z = max_z, .max_abs_x = 0.01};
+    s.add_wall(w);
+    s.add_particle(1, 0, 0.0015, x);
+    s.step();
+    return std::abs(s.wall_force(0).z);
+  };
+  const double z = 0.0087;
+  EXPECT_GT(force_on({0.0, 0.016, z}, 0.01), 0.0);     // above the bore, within the chord: acts
+  EXPECT_EQ(force_on({0.012, 0.0125, z}, 0.01), 0.0);  // |x| beyond the half chord (rho 0.0173): not
+  EXPECT_EQ(force_on({0.0, 0.012, z}, 0.01), 0.0);     // inside the radius: not
+  EXPECT_EQ(force_on({0.0, 0.016, z}, 0.008), 0.0);    // the centre beyond max_z: not
+}

@@ -61,13 +61,15 @@ struct Box {
 struct Wall {
   enum class Shape { plane, cylinder_inside, cylinder_outside, analytic };
   /// A plane that acts on part of itself only (planes only): where the foot of the granule centre on the
-  /// plane lies outside the cylinder rho = outside_radius about the world z axis and at y > 0, and where
-  /// the centre's z is at most max_z. The walls of an opening above a horizontal bore are such planes: a
-  /// granule inside the bore, or beyond the opening's end, never touches them. outside_radius = 0: the
-  /// whole plane acts.
+  /// plane lies outside the cylinder rho = outside_radius about the world z axis and at y > 0, where the
+  /// centre's z is at most max_z, and where the foot's |x| is at most max_abs_x. The walls of an opening
+  /// above a horizontal bore are such planes: a granule inside the bore, beyond the opening's end, or in a
+  /// groove of the bore beside the opening, never touches them. outside_radius = 0: the whole plane acts.
+  /// max_abs_x is configuration, not state: a restore keeps this System's (the checkpoint has no field).
   struct Mask {
     double outside_radius = 0.0;  ///< [m]
     double max_z = 1e300;         ///< [m]
+    double max_abs_x = 1e300;     ///< [m]
   };
   Shape shape = Shape::plane;
   std::string name;
