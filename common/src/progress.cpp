@@ -28,14 +28,17 @@ Progress::Progress(double total_s, double thermo_interval_s, std::FILE* out, boo
       last_print_(start_) {}
 
 double Progress::eta_s(double t_s) const {
-  const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
-  // Below 1 % the rate is dominated by set-up: no estimate yet.
-  if (t_s <= 0.0 || total_s_ <= 0.0 || t_s < 0.01 * total_s_) return -1.0;
-  return wall * (total_s_ - t_s) / t_s;
+  if (!started_) return -1.0;
+  const double wall = std::chrono::duration<double>(Clock::now() - first_).count();
+  const double done = t_s - first_t_s_;
+  // Below 1 % of the total the rate is not yet known.
+  if (done <= 0.0 || total_s_ <= 0.0 || done < 0.01 * total_s_) return -1.0;
+  return wall * std::max(total_s_ - t_s, 0.0) / done;
 }
 
 void Progress::update(double t_s, const std::string& thermo) {
   const auto now = Clock::now();
+  if (!started_) started_ = true, first_t_s_ = t_s, first_ = now;
   const double since = std::chrono::duration<double>(now - last_print_).count();
   const double fraction = total_s_ > 0 ? std::clamp(t_s / total_s_, 0.0, 1.0) : 0.0;
   if (terminal_) {

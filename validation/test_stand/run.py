@@ -86,6 +86,56 @@ def fmt_se(s, key, se_key, scale=1.0, digits=3):
     return f"{v:.{digits}g} ± {s[se_key] * scale:.2g}" if se_key in s else f"{v:.{digits}g}"
 
 
+PARTNERS = ("barrel", "screw_root", "screw_flight", "granule", "outlet_plate")
+
+
+def plots(done, path):
+    """test_stand.png: (a) the power split by partner, (b) the thermocouple profiles, (c) T_mix against screw
+    speed for each back pressure. `done`: [(label, p, n, summary)] of the finished points."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
+    # (a) stacked bars, one per point
+    bottom = [0.0] * len(done)
+    for k in PARTNERS:
+        h = [s.get("power_by_partner_W", {}).get(k, 0.0) for _, _, _, s in done]
+        ax[0].bar(range(len(done)), h, bottom=bottom, label=k.replace("_", " "))
+        bottom = [b + x for b, x in zip(bottom, h)]
+    err = [s.get("drive_power_std_error_W", 0.0) for _, _, _, s in done]
+    ax[0].errorbar(range(len(done)), bottom, yerr=err, fmt="none", ecolor="k", capsize=3)
+    ax[0].set_xticks(range(len(done)), [lb for lb, _, _, _ in done], rotation=30, ha="right", fontsize=8)
+    ax[0].set_ylabel("dissipated power [W]")
+    ax[0].set_title("(a) power by partner (bar: drive power's s.e.)")
+    ax[0].legend(fontsize=7)
+    # (b) thermocouple readings along the barrel, both depths
+    for lb, _, _, s in done:
+        tcs = s.get("thermocouples", [])
+        for depth, style in ((min((t["depth_m"] for t in tcs), default=0), "-o"),
+                             (max((t["depth_m"] for t in tcs), default=0), "--s")):
+            pts = sorted((t["z_m"] * 1e3, t["T_degC"]) for t in tcs if t["depth_m"] == depth)
+            if pts:
+                ax[1].plot([z for z, _ in pts], [T for _, T in pts], style, ms=4,
+                           label=f"{lb}, {depth * 1e3:.0f} mm deep")
+    ax[1].set_xlabel("z [mm]")
+    ax[1].set_ylabel("thermocouple [degC]")
+    ax[1].set_title("(b) thermocouples")
+    ax[1].legend(fontsize=6)
+    # (c) T_mix against speed, one line per back pressure (plate points)
+    for p in sorted({p for _, p, _, s in done}):
+        pts = sorted((n, s["water_bath"]["T_mix_degC"]) for lb, q, n, s in done
+                     if q == p and "water_bath" in s and "zone" not in lb)
+        if pts:
+            ax[2].plot([n for n, _ in pts], [T for _, T in pts], "-o", label=f"{p} bar")
+    ax[2].set_xlabel("screw speed [rpm]")
+    ax[2].set_ylabel("T_mix [degC]")
+    ax[2].set_title("(c) water-bath mixing temperature")
+    ax[2].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def page():
     rows = []
     for p, n in PLATE:
@@ -100,13 +150,14 @@ def page():
              "| point | outlet | stationary | window [rev] | ended by | throughput [kg/h] | torque [N m] | "
              "drive power [W] | specific [J/g] | block flow [kg/h, W] | wall time [min] |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
-    split_lines, heat_lines = [], []
+    split_lines, heat_lines, done = [], [], []
     for nm, p, n, outlet in rows:
         f = os.path.join(KEEP, nm + ".json")
         if not os.path.exists(f):
             lines.append(f"| {p} bar, {n} rpm | {outlet} | not run yet | | | | | | | | |")
             continue
         s = json.load(open(f))
+        done.append((f"{p} bar, {n} rpm" + ("" if outlet == "plate" else f", {outlet}"), p, n, s))
         st = s.get("stationarity", {})
         bf = s.get("block_flow", {})
         bft = (f"{bf['throughput_kg_per_h']:.3g}, {bf['drive_power_W']:.3g}" if bf.get("can_build_pressure")
@@ -120,7 +171,7 @@ def page():
             f"{s.get('wall_time_s', 0) / 60:.1f} |")
         part = s.get("power_by_partner_W", {})
         split_lines.append(f"| {p} bar, {n} rpm, {outlet} | " + " | ".join(
-            f"{part.get(k, 0):.3g}" for k in ("barrel", "screw_root", "screw_flight", "granule", "outlet_plate")) + " |")
+            f"{part.get(k, 0):.3g}" for k in PARTNERS) + " |")
         if "thermocouples" in s:
             tcs = ", ".join(f"{t['name']} {t['T_degC']:.2f}" for t in s["thermocouples"])
             eb = s.get("enthalpy_balance_W", {})
@@ -133,6 +184,9 @@ def page():
     lines += ["", "## Heat", "", "| point | thermocouples [degC] | barrel heat flow, model / 3 pairs [W] | "
               "granule outlet [degC] | T_mix [degC] | enthalpy balance residual |", "|---|---|---|---|---|---|"] + heat_lines
     os.makedirs(REPORT, exist_ok=True)
+    if done:
+        plots(done, os.path.join(REPORT, "test_stand.png"))
+        lines += ["", "![power split, thermocouples, T_mix](test_stand.png)"]
     with open(os.path.join(REPORT, "test_stand.md"), "w") as out:
         out.write("\n".join(lines) + "\n")
     print("wrote", os.path.join(REPORT, "test_stand.md"))

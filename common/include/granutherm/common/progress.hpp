@@ -20,7 +20,8 @@ class Progress {
   /// Final line (clears the bar on a terminal).
   void finish(const std::string& message);
 
-  /// ETA in seconds from the progress so far (negative when unknown).
+  /// ETA in seconds from the rate since the first update (a restarted run starts at its checkpoint's
+  /// time, not at 0); negative when unknown.
   double eta_s(double t_s) const;
   bool is_terminal() const { return terminal_; }
 
@@ -33,6 +34,9 @@ class Progress {
   Clock::time_point start_;
   Clock::time_point last_print_;
   bool printed_header_ = false;
+  bool started_ = false;          // the first update seen: its time and clock
+  double first_t_s_ = 0.0;
+  Clock::time_point first_;
 };
 
 /// "1 h 02 min", "3 min 20 s", "12 s"
