@@ -27,15 +27,29 @@ WindowMean batch_mean(const std::vector<double>& x) {
   const size_t n = x.size();
   for (double v : x) w.mean += v / static_cast<double>(n);
   if (n < 2) return w;
-  double var = 0.0, lag = 0.0;
-  for (size_t k = 0; k < n; ++k) var += (x[k] - w.mean) * (x[k] - w.mean);
-  for (size_t k = 1; k < n; ++k) lag += (x[k] - w.mean) * (x[k - 1] - w.mean);
-  const double r1 = var > 0.0 ? lag / var : 0.0;
-  var /= static_cast<double>(n - 1);
-  // positively correlated batches: the variance of the mean grows by (1 + r1)/(1 - r1) (AR(1)); capped so
-  // that a short, strongly correlated window reads as imprecise rather than infinite
-  const double inflate = r1 > 0.0 ? (1.0 + r1) / std::max(1.0 - r1, 0.05) : 1.0;
-  w.std_error = std::sqrt(var * inflate / static_cast<double>(n));
+  // 1. the autocorrelations r_k = sum d_t d_(t-k) / sum d_t^2 of the revolutions' deviations d
+  std::vector<double> d(n);
+  for (size_t k = 0; k < n; ++k) d[k] = x[k] - w.mean;
+  double ss = 0.0;
+  for (double v : d) ss += v * v;
+  auto r = [&](size_t lag) {
+    double c = 0.0;
+    for (size_t k = lag; k < n; ++k) c += d[k] * d[k - lag];
+    return ss > 0.0 ? c / ss : 0.0;
+  };
+  // 2. the long-run variance over the independent one: Newey-West (Bartlett weights, bandwidth
+  // floor(4 (n/100)^(2/9)), Newey & West 1994), which a negative correlation (a revolution that let
+  // more out is followed by one that lets less: the plate's bursts) shrinks ...
+  const auto lags = std::min<size_t>(n - 1, static_cast<size_t>(4.0 * std::pow(n / 100.0, 2.0 / 9.0)));
+  double hac = 1.0;
+  for (size_t k = 1; k <= lags; ++k) hac += 2.0 * (1.0 - static_cast<double>(k) / (lags + 1.0)) * r(k);
+  // 3. ... at least the AR(1) inflation (1 + r1)/(1 - r1) of a positive lag-1 correlation, capped so that a
+  // short, strongly correlated window reads as imprecise rather than infinite; and never below 1/4: a
+  // short window's negative correlation is itself uncertain, so it may at most halve the standard error
+  const double r1 = r(1);
+  const double ar1 = r1 > 0.0 ? (1.0 + r1) / std::max(1.0 - r1, 0.05) : 1.0;
+  const double inflate = std::max({hac, r1 > 0.0 ? ar1 : 0.0, 0.25});
+  w.std_error = std::sqrt(ss / static_cast<double>(n - 1) * inflate / static_cast<double>(n));
   return w;
 }
 

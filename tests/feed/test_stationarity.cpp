@@ -49,11 +49,18 @@ TEST(Stationarity, StudentQuantilesMatchTheTable) {
 }
 
 TEST(Stationarity, BatchMeansStandardError) {
-  // anti-correlated batches: no correction, s^2 = 6/5, se = sqrt(1.2/6)
+  // anti-correlated batches, n = 6: s^2 = 6/5, r1 = -5/6, r2 = 4/6, bandwidth M = floor(4 (0.06)^(2/9)) = 2;
+  // Newey-West f = 1 + 2 (2/3 r1 + 1/3 r2) = 1/3, se = sqrt(1.2 f / 6)
   const gt::feed::WindowMean a = gt::feed::batch_mean({1, 3, 1, 3, 1, 3});
   EXPECT_DOUBLE_EQ(a.mean, 2.0);
-  EXPECT_NEAR(a.std_error, std::sqrt(1.2 / 6.0), 1e-15);
-  // correlated: r1 = 1.25/5, s^2 = 5/3, se^2 = s^2 (1 + r1)/(1 - r1) / 4 = (5/3)^2 / 4
+  EXPECT_NEAR(a.std_error, std::sqrt(1.2 / 3.0 / 6.0), 1e-15);
+  // n = 4, M = 1: f = 1 + r1 = 1/4 with r1 = -3/4, exactly the floor: se = sqrt(4/3 / 4 / 4)
+  EXPECT_NEAR(gt::feed::batch_mean({1, 3, 1, 3}).std_error, std::sqrt(1.0 / 12.0), 1e-15);
+  // a stronger alternation would go below it: 1 4 0 3, deviations -1 2 -2 1, r1 = -8/10, M = 1:
+  // f = 1 + r1 = 0.2, held at 1/4: se = sqrt(10/3 / 4 / 4)
+  EXPECT_NEAR(gt::feed::batch_mean({1, 4, 0, 3}).std_error, std::sqrt(10.0 / 48.0), 1e-15);
+  // positively correlated: r1 = 1.25/5, s^2 = 5/3; AR(1) (1 + r1)/(1 - r1) = 5/3 exceeds Newey-West's
+  // 1 + r1 = 1.25: se^2 = s^2 5/3 / 4 = (5/3)^2 / 4
   const gt::feed::WindowMean b = gt::feed::batch_mean({1, 2, 3, 4});
   EXPECT_NEAR(b.std_error, 5.0 / 6.0, 1e-15);
   EXPECT_TRUE(std::isinf(gt::feed::batch_mean({7.0}).std_error));

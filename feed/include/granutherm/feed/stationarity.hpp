@@ -9,9 +9,11 @@
 //                  |b| <= t_{0.975, n-2} se(b), for throughput, torque, drive power, outlet force (and the
 //                  plate's opening)
 //   precision:     the standard error of the window mean, from the revolutions as batch means,
-//                  se = s / sqrt(n) sqrt((1 + r1) / (1 - r1)) with r1 the lag-1 autocorrelation when > 0
-//                  (correlated batches; Law & Kelton, Simulation Modeling and Analysis, batch means), is at
-//                  most throughput_std_error and drive_power_std_error of the mean.
+//                  se = s / sqrt(n) sqrt(f), is at most throughput_std_error and drive_power_std_error of
+//                  the mean. f, the long-run over the independent variance, is the Newey-West estimate
+//                  1 + 2 sum_(k<=M) (1 - k/(M+1)) r_k (Bartlett weights, M = floor(4 (n/100)^(2/9)); Newey &
+//                  West 1994), at least (1 + r1)/(1 - r1) when r1 > 0 (AR(1), correlated batches; Law &
+//                  Kelton, Simulation Modeling and Analysis) and at least 1/4.
 // The specific drive power's standard error is the ratio estimator's, se(P/m) = sqrt(var(P_k - R m_k) / n) /
 // mean m (delta method, with the covariance of P and m).
 #pragma once
