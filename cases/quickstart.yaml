@@ -2,29 +2,34 @@
 #
 # What it is: the seed study's 30 mm feed section (cases/test_stand_30mm.yaml) with the real bore, channel
 # depth h = 5.5 mm, square pitch t = D = 30 mm and the real shear modulus G = 600 MPa (Pi_N in the seed's
-# range), flood-fed with PA6-like spheres through a hopper opening, conveying against 36 bar at the outlet
-# (the low end of the seed's 36-164 bar window).
-# What is reduced, and why (so that it answers in a few minutes on 2 cores, within about 1.5e9
-# particle-steps):
+# range), flood-fed with PA6-like spheres through a hopper opening, conveying against 36 bar (the low end of
+# the seed's 36-164 bar window) applied as the test stand applies it: by the force-controlled plate beyond
+# the flight (docs/feed-section.md#which-outlet). It runs until its answers are stationary
+# (docs/feed-section.md#run-until-stationary: the hold-up balances, no trend over whole revolutions, standard
+# errors of throughput and drive power at most 3 %) and says in words if it reaches its 4 s limit first.
+# What is reduced, and why (so that it answers in a few minutes):
 #   - granule size: 4 mm spheres (the seed's largest; 3 mm in the full test stand): fewer granules;
 #   - screw length: a 60 mm hopper opening (seed: 90 mm) and 2 D of screw after it (seed: 6 D);
-#   - simulated time: 1.5 s (7.5 revolutions at 300 rpm) from a channel filled at the start, measured over
-#     the last 0.6 s once throughput and torque have settled.
+#   - screw speed 600 rpm (seed 150-640 rpm): revolutions of 0.1 s, so that the 13 revolutions a 3 %
+#     standard error needs take 1.3 s of simulated time (at 300 rpm the same precision needs about 2.6 s more).
 # Why it conveys: barrel friction 0.4 against a screw at 0.1 (the ends of the seed's external range):
 # block-flow theory says this smooth bore can build 36 bar over 2 D (`granutherm check` prints the stall
 # check); with equal frictions it stalls (docs/blockflow.md).
-# What to expect (about 3 minutes on one core; 850 granules, 7e8 particle-steps): throughput about 13-14 kg/h
-# (stationary), torque about 5.3-5.7 N m, drive power about 165-180 W, specific drive power about 44-47 J/g, the
-# energy ledger closed to about 1e-6 of the drive work. Heat (bridged to the steady state after about 6 min
-# of operation): granules leave at about 32 degC (fed at 20), the barrel takes about 64 W through the bore
-# (its friction share; the pairs of thermocouples imply about 74 W, see validation/report/thermocouples.md),
-# thermocouples read 21-26 degC, the bath of 36 s in 5 L rises by about 0.12 K, and the enthalpy balance
-# closes to well under 1 % of the drive power (0.02 % measured). The outlet zone applies only the part of the set
-# back pressure that its fill carries (printed as "outlet zone mean force ... of the set ..."; here about
-# 55 %, i.e. about 20 bar): 4 mm granules in a 5.5 mm channel pack far below the bulk value (about 0.45
-# upstream, less in the zone). Asking for the full force at a lower fill (zone_full_solid_fraction 0.3)
-# drives the hysteretic PA6 contacts (K1 = 5 R* Y, Y = 70 MPa) in the force chains past the overlap guard
-# of 30 % of the radius: the run stops with that diagnosis.
+# What to expect (measured 2026-12-22 on one loaded core: 3 min 26 s; 2.3 s simulated, 881 granules): the
+# window opens at 1.0 s, steady over the 4 revolutions before it, and the run stops at 2.3 s, stationary over
+# 13 revolutions; throughput 76.2 +- 2.3 kg/h, torque 18.7 +- 0.5 N m, drive power 1175 +- 33 W, specific
+# drive power 55.5 +- 2.0 J/g (standard errors of the window means); the plate holds 35.96 bar at 4.6 mm mean
+# opening; 97 % of the window's outflow was fed by the hopper (mean residence 1.2 s); the energy ledger closes
+# to about 7e-6 of the drive work. Heat (bridged to the steady state after about 5 min of operation): granules
+# leave at about 46 degC (fed at 20), the barrel takes 252 W through the bore (the pairs of thermocouples imply
+# 212 W, see `granutherm thermocouples` and validation/report/thermocouples.md), thermocouples read 22-43 degC,
+# the bath of 36 s in 5 L rises by about 1.5 K, and the enthalpy balance closes to 0.15 % of the drive power.
+# Not small, and reported (summary.json feed_section.pinches): 8 % of the dissipation is in contacts
+# overlapping beyond 30 % of the radius, mostly granule-granule at the flight's end and in the plate's chamber
+# (z 117-129 mm): the hysteretic PA6 law (K1 = 5 R* Y, Y = 70 MPa) is soft against 36 bar.
+# The seed's EDEM force field instead of the plate: `--set outlet.back_pressure_by=zone` (the zone keys below;
+# it applies only the part of the set pressure its fill carries, about 55 % here at 300 rpm, and conveyed
+# 13.4 kg/h against the plate's 42.5 kg/h there: docs/feed-section.md#which-outlet).
 case:
   name: quickstart
   description: >-
@@ -90,7 +95,7 @@ screw:
   flight_clearance: 0.1 mm        # below the smallest granule radius (docs/physics/screw-geometry-and-block-flow.md#geometry)
   flight_edge_radius: 0.3 mm
   root_fillet_radius: 1 mm
-  speed: 300 rpm                  # seed 150-640 rpm for D = 30 mm
+  speed: 600 rpm                  # seed 150-640 rpm for D = 30 mm (why 600: the header)
   material: screw_steel
 
 barrel:
@@ -107,14 +112,19 @@ hopper:
 
 outlet:
   back_pressure: 36 bar
-  back_pressure_by: zone         # the seed's EDEM force field; `plate`: the test stand's force-controlled plate (docs/feed-section.md)
-  zone_length: 20 mm
-  zone_force: limited            # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
+  back_pressure_by: plate         # the stand's spring-loaded cone: a force-controlled plate beyond the flight; `zone`: the seed's EDEM force field (docs/feed-section.md#which-outlet)
+  plate:
+    chamber_length: 8 mm          # flight end to the plate's seat, as the full stand (cases/test_stand_30mm.yaml)
+    max_speed: 0.5 m/s            # the servo's speed limit
+    max_opening: 8 mm             # the cone's stroke (here the plate opens 4.6 mm on average, at most 5.9 mm)
+  zone_length: 20 mm              # back_pressure_by: zone
+  zone_force: limited             # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 
 feed_run:
-  duration: 1.5 s
-  measure_after: 0.9 s
-  initial_fill: channel
+  until: stationary               # the window opens once 4 revolutions are steady, the run stops once it is steady and precise
+  duration: 4 s                   # the limit: 40 revolutions
+  measure_after: 0.4 s            # the earliest window start (the plate's force has risen, the channel filled)
+  initial_fill: compacted         # a lattice near the running channel's density: a shorter fill transient
 
 block_flow:
   bulk_density: 620 kg/m^3        # poured PA6 granules
@@ -157,13 +167,13 @@ numerics:
   coupling_interval: 1 ms         # heat windows (granule thermal time constants are minutes)
   dem:
     time_step_fraction: 0.2
-    # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) reach about 30 % of
-    # the radius in the strongest force chains of the outlet zone (seen at 150 rpm). Overlaps this large are
-    # beyond the law's small-strain basis: contact-steps beyond pinch_overlap_fraction (default 0.3) are
-    # counted and reported in summary.json (feed_section.pinches); only max_overlap_fraction (default 1, the
-    # centre on the surface) stops a run.
+    # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) pass 30 % of the
+    # radius in the strongest force chains at the flight's end and in the plate's chamber (at most 79 %).
+    # Overlaps this large are beyond the law's small-strain basis: contact-steps beyond
+    # pinch_overlap_fraction (default 0.3) are counted and reported in summary.json (feed_section.pinches);
+    # only max_overlap_fraction (default 1, the centre on the surface) stops a run.
   feed:
-    zone_full_solid_fraction: 0.42  # 4 mm spheres in a 5.5 mm channel pack far below the bulk value
+    zone_full_solid_fraction: 0.42  # back_pressure_by: zone; 4 mm spheres in a 5.5 mm channel pack far below the bulk value
 
 output:
   frame_interval: 20 ms

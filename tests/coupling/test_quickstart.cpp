@@ -3,7 +3,9 @@
 // `granutherm run cases/quickstart.yaml` gives throughput, drive power and its splits, the estimator,
 // thermocouples and the heat flow they imply, granule temperatures along the channel and at the outlet, the
 // water bath, and an enthalpy balance whose residual is below 2 % of the drive power; its numbers lie inside
-// the bounds of docs/physics/sanity-bounds.md. About 3 minutes on one core: the longest test of the suite.
+// the bounds of docs/physics/sanity-bounds.md; and it tells the truth about steady state (issue 19): it runs
+// until stationary and gets there within its limit. About 3.5 minutes on one core: the longest test of the
+// suite.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -34,6 +36,12 @@ TEST(Quickstart, AnswersEveryRowAndTheEnthalpyBalanceCloses) {
   EXPECT_TRUE(fs::exists(out / "channel_temperature.csv"));  // granule temperature along the channel
   EXPECT_GT(s.at("throughput_kg_per_h").as_double(), 1.0);
   EXPECT_TRUE(s.at("feed_section").at("throughput_stationarity_kg_per_h").at("stationary").as_bool());
+  const auto& st = s.at("stationarity");
+  EXPECT_TRUE(st.at("stationary").as_bool()) << st.dump();
+  EXPECT_LT(s.at("simulated_time_s").as_double(), st.at("limit_s").as_double()) << "stopped by itself";
+  EXPECT_EQ(st.at("ended_by").as_string(), "stationary");
+  EXPECT_GT(s.at("feed_section").at("residence_time").at("window_outlet_mass_share_hopper_fed").as_double(),
+            0.9);
   EXPECT_EQ(s.at("thermocouples").as_array().size(), 6u);
   EXPECT_TRUE(s.at("heat").at("bridge").at("steady").as_bool());
   const auto& e = s.at("enthalpy_balance_W");

@@ -273,10 +273,10 @@ TEST(DoePlan, FindCaseKey) {
 
 TEST(DoePlan, ShippedPlansResolveOnTheScrewCheckCase) {
   // cases/doe_small.yaml: screw speed, back pressure, friction; at least 4 residual degrees of freedom for
-  // the quadratic model. Its base is cases/quickstart.yaml (to become the reduced 30 mm test stand); here it
-  // is resolved against the 30 mm check case.
+  // the quadratic model. Resolved on its own base, cases/quickstart.yaml: its `set` pins the zone quickstart
+  // it was measured on (feed_run keys), which the 30 mm check case, without a hopper, cannot take.
   Scratch dir("shipped");
-  const Plan small = load_plan(kSrc + "/cases/doe_small.yaml", kFeed);
+  const Plan small = load_plan(kSrc + "/cases/doe_small.yaml");
   const Study s = prepare_study(small, dir.path() / "small");
   std::vector<std::string> names;
   for (const auto& f : small.factors) names.push_back(f.name);

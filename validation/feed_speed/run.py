@@ -22,6 +22,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# the quickstart as this study measured it (2026-12): the outlet zone, 1.5 s from a filled channel; the
+# quickstart itself has since moved to the plate and runs until stationary (issue 19)
+ZONE_QUICKSTART = ["outlet.back_pressure_by=zone", "feed_run.until=duration", "feed_run.duration=1.5 s",
+                   "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel"]
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
@@ -38,7 +43,7 @@ def main():
     for n in speeds:
         out = os.path.join(a.work, f"n{int(n)}")
         cmd = [a.bin, "run", os.path.join(ROOT, "cases/quickstart.yaml"), "-o", out, "-j", "1", "-q",
-               "--set", f"screw.speed={n:g} rpm"]
+               "--set", f"screw.speed={n:g} rpm"] + [x for z in ZONE_QUICKSTART for x in ("--set", z)]
         print(" ".join(cmd), flush=True)
         subprocess.run(cmd, check=True)
         with open(os.path.join(out, "summary.json")) as f:

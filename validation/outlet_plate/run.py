@@ -37,8 +37,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run(binary, case, out, jobs):
-    cmd = [binary, "run", case, "-o", out, "-j", jobs, "-q"]
+# the quickstart as this study measured it (2026-12): the zone, 300 rpm, 1.5 s from a filled channel; the
+# quickstart itself has since moved to the plate, 600 rpm and until stationary (issue 19)
+ZONE_QUICKSTART = ["outlet.back_pressure_by=zone", "screw.speed=300 rpm", "feed_run.until=duration",
+                   "feed_run.duration=1.5 s", "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel"]
+
+
+def run(binary, case, out, jobs, sets=()):
+    cmd = [binary, "run", case, "-o", out, "-j", jobs, "-q"] + [x for s in sets for x in ("--set", s)]
     print(" ".join(cmd), flush=True)
     subprocess.run(cmd, check=True)
 
@@ -61,7 +67,7 @@ def main():
     zone_out = a.reuse_zone or os.path.join(a.work, "zone")
     plate_out = a.reuse_plate or os.path.join(a.work, "plate")
     if not a.reuse_zone:
-        run(a.bin, os.path.join(ROOT, "cases/quickstart.yaml"), zone_out, a.j)
+        run(a.bin, os.path.join(ROOT, "cases/quickstart.yaml"), zone_out, a.j, ZONE_QUICKSTART)
     if not a.reuse_plate:
         run(a.bin, os.path.join(ROOT, "validation/outlet_plate/case.yaml"), plate_out, a.j)
     z = json.load(open(os.path.join(zone_out, "summary.json")))

@@ -34,7 +34,7 @@ class Progress {
   Clock::time_point start_;
   Clock::time_point last_print_;
   bool printed_header_ = false;
-  bool started_ = false;          // the first update seen: its time and clock
+  bool started_ = false;  // the first update seen: its time and clock
   double first_t_s_ = 0.0;
   Clock::time_point first_;
 };
