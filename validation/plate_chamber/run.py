@@ -34,17 +34,20 @@ POINTS = [("chamber4_open8", 4, 8), ("chamber8_open8", 8, 8), ("chamber16_open8"
 
 def run_point(a, nm, chamber, opening):
     out = os.path.join(a.work, nm)
+    if not os.path.exists(os.path.join(out, "summary.json")):
+        run(a, out, chamber, opening)
     if os.path.exists(os.path.join(out, "summary.json")):
-        return
+        os.makedirs(KEEP, exist_ok=True)
+        shutil.copy(os.path.join(out, "summary.json"), os.path.join(KEEP, nm + ".json"))
+
+
+def run(a, out, chamber, opening):
     cmd = [a.bin, "run", CASE, "-o", out, "-j", a.j, "-q", "--set", f"outlet.plate.chamber_length={chamber} mm",
            "--set", f"outlet.plate.max_opening={opening} mm"]
     if os.path.exists(os.path.join(out, "checkpoint.bin")):
         cmd += ["--restart", os.path.join(out, "checkpoint.bin")]
     print(" ".join(cmd), flush=True)
     subprocess.run(cmd, check=False)
-    if os.path.exists(os.path.join(out, "summary.json")):
-        os.makedirs(KEEP, exist_ok=True)
-        shutil.copy(os.path.join(out, "summary.json"), os.path.join(KEEP, nm + ".json"))
 
 
 def pm(s, key, se, d=3):

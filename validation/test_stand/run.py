@@ -16,7 +16,9 @@ from which the page validation/report/test_stand.md and test_stand.png are writt
 from those copies alone, without running anything.
 
 Usage: /usr/bin/python3 validation/test_stand/run.py [--bin build/app/granutherm] [-j 2]
-       [--work out/validation/test_stand] [--only p36_n150,...] [--page] [--dry-run]
+       [--work out/validation/test_stand] [--only p36_n150,...] [--page] [--progress] [--dry-run]
+--progress (beside a running study): keeps the revolutions so far of points still running, from their
+run.h5, as test_stand/NAME.progress.csv, and writes the page with them.
 Cost: measured per point on the page (wall time); the first fresh start is the largest.
 """
 import argparse
@@ -77,6 +79,54 @@ def run_point(a, p, n, outlet):
         os.makedirs(KEEP, exist_ok=True)
         shutil.copy(os.path.join(out, "summary.json"), os.path.join(KEEP, name(p, n, outlet) + ".json"))
     return out
+
+
+# the case's granules: 3 mm PA6 spheres (nominal mass for the progress of unfinished points)
+GRANULE_KG = 1150.0 * 4.0 / 3.0 * math.pi * 1.5e-3 ** 3
+MEASURE_AFTER_S = 0.8
+
+
+def keep_progress(work, p, n, outlet="plate"):
+    """A point still running (a checkpoint, no summary): its revolutions so far from run.h5's time series, kept
+    as validation/report/test_stand/NAME.progress.csv (small) for the page."""
+    out = os.path.join(work, name(p, n, outlet))
+    h5 = os.path.join(out, "run.h5")
+    if os.path.exists(os.path.join(out, "summary.json")) or not os.path.exists(h5):
+        return
+    import h5py
+    with h5py.File(h5, "r") as f:
+        g = f["timeseries"]
+        t, left, held = g["time"][:], g["granules_left"][:], g["granules"][:]
+        torque, work_j = g["torque_Nm"][:], g["drive_work_J"][:]
+    t_rev = 60.0 / n
+    rows, k = [], 0
+    while MEASURE_AFTER_S + (k + 1) * t_rev <= t[-1]:
+        a = int(t.searchsorted(MEASURE_AFTER_S + k * t_rev))
+        b = int(t.searchsorted(MEASURE_AFTER_S + (k + 1) * t_rev))
+        rows.append((t[b], (left[b] - left[a]) * GRANULE_KG / (t[b] - t[a]) * 3600.0, torque[a:b].mean(),
+                     (work_j[b] - work_j[a]) / (t[b] - t[a]), int(held[b])))
+        k += 1
+    os.makedirs(KEEP, exist_ok=True)
+    with open(os.path.join(KEEP, name(p, n, outlet) + ".progress.csv"), "w") as f:
+        f.write("t_end_s,throughput_kg_per_h,torque_Nm,drive_power_W,granules\n")
+        for r in rows:
+            f.write(f"{r[0]:.4f},{r[1]:.2f},{r[2]:.3f},{r[3]:.1f},{r[4]}\n")
+
+
+def progress_lines():
+    """The page's section on points still running."""
+    lines = []
+    for f in sorted(os.listdir(KEEP)) if os.path.isdir(KEEP) else []:
+        if not f.endswith(".progress.csv") or os.path.exists(os.path.join(KEEP, f[:-13] + ".json")):
+            continue
+        rows = [r.split(",") for r in open(os.path.join(KEEP, f)).read().split("\n")[1:] if r]
+        lines += ["", f"### {f[:-13]}: still running, reached t = {float(rows[-1][0]):.2f} s" if rows else "",
+                  "", "Whole revolutions from measure_after on, from run.h5's time series (throughput from the "
+                  "granule count and the nominal 3 mm granule mass; not the run's own verdict, which comes "
+                  "with its summary).", "",
+                  "| revolution ends [s] | throughput [kg/h] | torque [N m] | drive power [W] | granules in |",
+                  "|---|---|---|---|---|"] + [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} |" for r in rows]
+    return (["", "## Points still running"] + lines) if lines else []
 
 
 def fmt_se(s, key, se_key, scale=1.0, digits=3):
@@ -183,6 +233,7 @@ def page():
               "|---|---|---|---|---|---|"] + split_lines
     lines += ["", "## Heat", "", "| point | thermocouples [degC] | barrel heat flow, model / 3 pairs [W] | "
               "granule outlet [degC] | T_mix [degC] | enthalpy balance residual |", "|---|---|---|---|---|---|"] + heat_lines
+    lines += progress_lines()
     os.makedirs(REPORT, exist_ok=True)
     if done:
         plots(done, os.path.join(REPORT, "test_stand.png"))
@@ -200,8 +251,15 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated point names (p36_n150, p36_n150_zone_full, ...)")
     ap.add_argument("--page", action="store_true", help="only write the page from the kept summaries")
     ap.add_argument("--dry-run", action="store_true")
+    ap.add_argument("--progress", action="store_true",
+                    help="run nothing: keep the revolutions so far of points still running, write the page")
     a = ap.parse_args()
-    if not a.page:
+    if a.progress:
+        for p, n in PLATE:
+            keep_progress(a.work, p, n)
+        for z in ZONES:
+            keep_progress(a.work, 36, 150, z)
+    elif not a.page:
         only = set(x for x in a.only.split(",") if x)
         for p, n in PLATE:
             if not only or name(p, n) in only:
