@@ -29,10 +29,12 @@ plan:
   # ledger closed to 2e-6); the DEM cannot cut a granule as the real edge does (docs/feed-section.md, Limits).
   # Such pinches are counted per point (summary.json feed_section.pinches), they no longer stop a run.
   # the quickstart as it was when this plan was measured (2026-12-13): the outlet zone, 1.5 s from a filled
-  # channel, measured after 0.9 s; the quickstart has since moved to the plate and runs until stationary
-  # (issue 19), and the plan on the full stand with the plate is issue 20's
+  # channel, measured after 0.9 s, EDEM's loading stiffness; the quickstart has since moved to the plate,
+  # runs until stationary with the plastic loading stiffness (issue 19), and the plan on the full stand with
+  # the plate is issue 20's
   set: ["output.frame_interval=20 ms", "outlet.back_pressure_by=zone", "feed_run.until=duration",
-        "feed_run.duration=1.5 s", "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel"]
+        "feed_run.duration=1.5 s", "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel",
+        "contact.hysteretic_loading=edem"]
 
 design:
   kind: central_composite       # alpha = 1: face-centred, every point inside the ranges

@@ -10,26 +10,28 @@
 # What is reduced, and why (so that it answers in a few minutes):
 #   - granule size: 4 mm spheres (the seed's largest; 3 mm in the full test stand): fewer granules;
 #   - screw length: a 60 mm hopper opening (seed: 90 mm) and 2 D of screw after it (seed: 6 D);
-#   - screw speed 600 rpm (seed 150-640 rpm): revolutions of 0.1 s, so that the 13 revolutions a 3 %
-#     standard error needs take 1.3 s of simulated time (at 300 rpm the same precision needs about 2.6 s more).
+#   - screw speed 600 rpm (seed 150-640 rpm): revolutions of 0.1 s, so that the 8-13 revolutions a 3 %
+#     standard error needs take about 1 s of simulated time (twice that at 300 rpm).
 # Why it conveys: barrel friction 0.4 against a screw at 0.1 (the ends of the seed's external range):
 # block-flow theory says this smooth bore can build 36 bar over 2 D (`granutherm check` prints the stall
 # check); with equal frictions it stalls (docs/blockflow.md).
-# What to expect (measured 2026-12-22 on one loaded core: 3 min 26 s; 2.3 s simulated, 881 granules): the
-# window opens at 1.0 s, steady over the 4 revolutions before it, and the run stops at 2.3 s, stationary over
-# 13 revolutions; throughput 76.2 +- 2.3 kg/h, torque 18.7 +- 0.5 N m, drive power 1175 +- 33 W, specific
-# drive power 55.5 +- 2.0 J/g (standard errors of the window means); the plate holds 35.96 bar at 4.6 mm mean
-# opening; 97 % of the window's outflow was fed by the hopper (mean residence 1.2 s); the energy ledger closes
-# to about 7e-6 of the drive work. Heat (bridged to the steady state after about 5 min of operation): granules
-# leave at about 46 degC (fed at 20), the barrel takes 252 W through the bore (the pairs of thermocouples imply
-# 212 W, see `granutherm thermocouples` and validation/report/thermocouples.md), thermocouples read 22-43 degC,
-# the bath of 36 s in 5 L rises by about 1.5 K, and the enthalpy balance closes to 0.15 % of the drive power.
-# Not small, and reported (summary.json feed_section.pinches): 8 % of the dissipation is in contacts
-# overlapping beyond 30 % of the radius, mostly granule-granule at the flight's end and in the plate's chamber
-# (z 117-129 mm): the hysteretic PA6 law (K1 = 5 R* Y, Y = 70 MPa) is soft against 36 bar.
+# Two choices as on the full stand (cases/test_stand_30mm.yaml's header): a 2 mm chamber between flight end
+# and plate (one granule radius; the drive power grows with the chamber's length: validation/report/
+# plate_chamber.md) and the hysteretic law's loading stiffness of a fully plastic contact (K1 = 6 pi R* Y,
+# `contact.hysteretic_loading: tabor`; EDEM's 5 R* Y crushed granules at 164 bar).
+# What to expect (measured 2026-12-22 on one loaded core: 2 min 45 s; 1.9 s simulated, 810 granules): the
+# window opens at 1.1 s, steady over the 4 revolutions before it, and the run stops at 1.9 s, stationary over
+# 8 revolutions; throughput 70.4 +- 1.8 kg/h, torque 8.85 +- 0.25 N m, drive power 556 +- 16 W, specific
+# drive power 28.4 +- 1.1 J/g (standard errors of the window means); the plate holds 36.02 bar at 4.0 mm mean
+# opening; 99 % of the window's outflow was fed by the hopper (mean residence 1.1 s); the energy ledger closes
+# to about 6e-5 of the drive work; 0.1 % of the dissipation is in contacts overlapping beyond 30 % of the
+# radius (at most 45 %). Heat (bridged to the steady state after about 5 min of operation): granules leave at
+# about 31.5 degC (fed at 20), the barrel takes 175 W through the bore (the pairs of thermocouples imply
+# 163 W: `granutherm thermocouples`), thermocouples read 22-40 degC, the bath of 36 s in 5 L rises by about
+# 0.6 K, and the enthalpy balance closes to 0.5 % of the drive power.
 # The seed's EDEM force field instead of the plate: `--set outlet.back_pressure_by=zone` (the zone keys below;
-# it applies only the part of the set pressure its fill carries, about 55 % here at 300 rpm, and conveyed
-# 13.4 kg/h against the plate's 42.5 kg/h there: docs/feed-section.md#which-outlet).
+# it applies only the part of the set pressure its fill carries: about 55 % on this machine at 300 rpm with
+# EDEM's stiffness, where it conveyed 13.4 kg/h against the plate's 42.5 kg/h; docs/feed-section.md#which-outlet).
 case:
   name: quickstart
   description: >-
@@ -77,6 +79,7 @@ interactions:
 
 contact:
   normal_law: hysteretic          # the seed study's EDEM hysteretic spring (Walton-Braun)
+  hysteretic_loading: tabor       # K1 = 6 pi R* Y, a fully plastic contact, as the full stand (cases/test_stand_30mm.yaml's header)
 
 gravity: 9.81 m/s^2
 
@@ -114,9 +117,9 @@ outlet:
   back_pressure: 36 bar
   back_pressure_by: plate         # the stand's spring-loaded cone: a force-controlled plate beyond the flight; `zone`: the seed's EDEM force field (docs/feed-section.md#which-outlet)
   plate:
-    chamber_length: 8 mm          # flight end to the plate's seat, as the full stand (cases/test_stand_30mm.yaml)
+    chamber_length: 2 mm          # flight end to the plate's seat: one granule radius, as the full stand (validation/report/plate_chamber.md)
     max_speed: 0.5 m/s            # the servo's speed limit
-    max_opening: 8 mm             # the cone's stroke (here the plate opens 4.6 mm on average, at most 5.9 mm)
+    max_opening: 8 mm             # the cone's stroke (here the plate opens 4.0 mm on average, at most 4.8 mm)
   zone_length: 20 mm              # back_pressure_by: zone
   zone_force: limited             # grows with the zone's fill; `full` throws a loose zone's granules back (docs/feed-section.md)
 
@@ -167,11 +170,10 @@ numerics:
   coupling_interval: 1 ms         # heat windows (granule thermal time constants are minutes)
   dem:
     time_step_fraction: 0.2
-    # At 36 bar the plastic PA6 contacts (hysteretic law, K1 = 5 R* Y with Y = 70 MPa) pass 30 % of the
-    # radius in the strongest force chains at the flight's end and in the plate's chamber (at most 79 %).
-    # Overlaps this large are beyond the law's small-strain basis: contact-steps beyond
-    # pinch_overlap_fraction (default 0.3) are counted and reported in summary.json (feed_section.pinches);
-    # only max_overlap_fraction (default 1, the centre on the surface) stops a run.
+    # Overlaps beyond pinch_overlap_fraction (default 0.3) of the radius are beyond the law's small-strain
+    # basis: such contact-steps are counted and reported in summary.json (feed_section.pinches); only
+    # max_overlap_fraction (default 1, the centre on the surface) stops a run. Here they are rare (0.1 % of
+    # the dissipation); with EDEM's softer K1 = 5 R* Y and an 8 mm chamber they held 8 % of it.
   feed:
     zone_full_solid_fraction: 0.42  # back_pressure_by: zone; 4 mm spheres in a 5.5 mm channel pack far below the bulk value
 

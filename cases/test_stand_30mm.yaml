@@ -3,8 +3,20 @@
 # What it is: the extended feed section of a 30 mm single-screw extruder (seed paper, "validation"): screw
 # D = 30 mm, channel depth h = 5.5 mm (h/D = 0.18), square pitch t = D, a 90 mm hopper opening and 6 D of
 # screw after it, flood-fed with 3 mm spherical PA6-like granules (seed material table), against a back
-# pressure at the outlet: the stand's spring-loaded cone, here the force-controlled plate 8 mm beyond the
-# flight's end (the seed's EDEM force field is `back_pressure_by: zone`, kept for comparing with the seed).
+# pressure at the outlet: the stand's spring-loaded cone, here the force-controlled plate 1.5 mm (one granule
+# radius) beyond the flight's end (the seed's EDEM force field is `back_pressure_by: zone`, kept for comparing
+# with the seed).
+# Two choices made for the seed's pressures (issue 19; validation/report/plate_chamber.md):
+#   - the chamber between flight end and plate as short as the granules allow: the plug in it is sheared
+#     between the turning root and the barrel at the full back pressure, so the drive power grows with its
+#     length (reduced stand, 36 bar: 767, 847, 1010, 1175 W at 2, 4, 6, 8 mm, the throughput unchanged; 16 mm
+#     crushed granules at the flight's end), while the stand's cone sits at the screw's end ("between the
+#     cone and the barrel flange the conveyed granules pass through the discharge gap", seed paper);
+#   - the hysteretic law's loading stiffness of a fully plastic contact, K1 = 6 pi R* Y (Tabor's mean
+#     pressure 3 Y; `contact.hysteretic_loading: tabor`), not EDEM's 5 R* Y, which with the real yield
+#     strength carries only 0.8 Y and crushed granules at 164 bar (overlap 100 % of the radius at 0.21 s on
+#     the reduced stand; with tabor it conveys 55 kg/h there). The heat model's contact radius uses the same
+#     3 Y (docs/physics/contact-laws.md#loading-stiffness).
 # Operating window of the seed study for this screw: 150-640 rpm (Pi_N 1.04e-4 ... 4.43e-4), back pressure
 # 36-164 bar, external friction 0.1-0.4, granules 2-4 mm (L/D 1-2 for cylinders).
 # Why it conveys: a smooth bore with barrel friction 0.4 against a screw at 0.1 builds the pressure by
@@ -17,10 +29,10 @@
 # below 3 % (docs/feed-section.md#run-until-stationary), at the latest at 12 s. Another operating point of
 # the same machine starts from a finished run's state: `granutherm run CASE --start-from RUN/checkpoint.bin`
 # (docs/restart.md#warm-start).
-# Cost: about 6300 granules once full, time step 1.3e-6 s, so one screw revolution at 150 rpm is 3e5 steps,
-# about 1.9e9 particle-steps: about 7 minutes on one core (4.5e6 particle-steps/s, the quickstart's rate).
-# The shipped zone case (3 s, two threads) took 35 min 40 s and was not stationary; the time to a stationary
-# answer of this one is measured in validation/test_stand/ (issue 19).
+# Cost: about 6900 granules once full, time step 1.3e-6 s, so one screw revolution at 150 rpm is 3e5 steps,
+# about 2e9 particle-steps: measured (8 mm chamber, EDEM's stiffness, one core beside other work) 1.9 s of
+# simulated time per hour of wall time, i.e. about 13 minutes per revolution at 150 rpm. The time to a
+# stationary answer is measured in validation/test_stand/ (issue 19).
 case:
   name: test_stand_30mm
   description: >-
@@ -68,6 +80,7 @@ interactions:
 
 contact:
   normal_law: hysteretic          # the seed study's EDEM hysteretic spring (Walton-Braun)
+  hysteretic_loading: tabor       # K1 = 6 pi R* Y, a fully plastic contact (header; EDEM's 5 R* Y crushes granules at 164 bar)
 
 numerics:
   coupling_interval: 1 ms         # heat windows
@@ -110,7 +123,7 @@ outlet:
   back_pressure: 36 bar           # seed 36-164 bar
   back_pressure_by: plate         # the stand's spring-loaded cone: a force-controlled plate beyond the flight; `zone`: the seed's EDEM force field, for comparing with the seed (docs/feed-section.md#which-outlet)
   plate:
-    chamber_length: 8 mm          # flight end to the plate's seat (the space between screw tip and cone)
+    chamber_length: 1.5 mm        # flight end to the plate's seat: one granule radius (header; validation/report/plate_chamber.md)
     max_speed: 0.5 m/s            # the servo's speed limit (docs/feed-section.md): fast against the opening the throughput needs
     max_opening: 8 mm             # the cone's stroke: with 4 mm the plate sat on its stop from 1.6 s on (opening 3.94 mm mean, 1772 N against the set 1525 N)
   zone_length: 30 mm              # one lead (back_pressure_by: zone)

@@ -142,6 +142,12 @@ std::shared_ptr<Schema> contact_section() {
       .defaults_to("linear");
   s->number("tangential_stiffness_ratio", open_closed(0.0, 10.0), "k_t / K1 for the linear rule")
       .defaults_to("0.2857142857142857");
+  s->choice(
+       "hysteretic_loading", {"edem", "tabor"},
+       "hysteretic law's loading stiffness K1: edem, 5 R* min(Y1, Y2) (EDEM's Hysteretic Spring, the seed "
+       "study's); tabor, 6 pi R* min(Y1, Y2), a fully plastic contact at Tabor's mean pressure 3 Y "
+       "(docs/physics/contact-laws.md#loading-stiffness)")
+      .defaults_to("edem");
   s->choice("rolling_resistance", {"cdt", "epsd", "none"},
             "cdt: constant directional torque (EDEM standard rolling friction); epsd: elastic-plastic "
             "spring-dashpot")
@@ -334,7 +340,9 @@ void require_yield_strengths(const ResolvedCase& c, const std::vector<std::strin
     if (!c.has("materials." + m + ".yield_strength"))
       c.fail("materials." + m + ".yield_strength",
              "the hysteretic contact law needs yield_strength for material '" + m +
-                 "' (K1 = 5 R* min(Y1, Y2)); give it with its source, or choose "
+                 "' (K1 = 5 R* min(Y1, Y2), or 6 pi R* min(Y1, Y2) with contact.hysteretic_loading: tabor); "
+                 "give "
+                 "it with its source, or choose "
                  "contact.normal_law: hertz_mindlin");
 }
 

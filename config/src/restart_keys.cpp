@@ -10,6 +10,11 @@ bool restart_may_change(const std::string& path) {
   return std::find(kRestartMayChange.begin(), kRestartMayChange.end(), path) != kRestartMayChange.end();
 }
 
+bool added_with_the_old_behaviour_as_default(const std::string& path) {
+  return std::find(kAddedWithTheOldBehaviourAsDefault.begin(), kAddedWithTheOldBehaviourAsDefault.end(),
+                   path) != kAddedWithTheOldBehaviourAsDefault.end();
+}
+
 bool warm_start_may_change(const std::string& path) {
   auto starts = [&](std::string_view p) { return path.rfind(p, 0) == 0; };
   if (restart_may_change(path)) return true;

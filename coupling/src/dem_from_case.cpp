@@ -43,6 +43,8 @@ dem::ContactModel read_contact_model(const config::ResolvedCase& c) {
   m.tangential = c.text("contact.tangential_stiffness") == "mindlin" ? dem::TangentialStiffness::mindlin
                                                                      : dem::TangentialStiffness::linear;
   m.kappa = c.si("contact.tangential_stiffness_ratio");
+  m.loading_factor = c.text("contact.hysteretic_loading") == "tabor" ? dem::ContactModel::kTaborLoadingFactor
+                                                                     : dem::ContactModel::kEdemLoadingFactor;
   const std::string& r = c.text("contact.rolling_resistance");
   m.rolling = r == "cdt"    ? dem::RollingModel::cdt
               : r == "epsd" ? dem::RollingModel::epsd

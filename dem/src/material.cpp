@@ -59,7 +59,8 @@ TimeStepInfo compute_time_step(const MaterialTable& mats, const std::vector<int>
         const double rstar = wall ? min_radius : 0.5 * min_radius;
         const double mstar = wall ? m : 0.5 * m;
         const double e = mats.pair(a, b).restitution;
-        const double k1 = 5.0 * rstar * std::min(mats[a].yield_strength, mats[b].yield_strength);
+        const double k1 =
+            model.loading_factor * rstar * std::min(mats[a].yield_strength, mats[b].yield_strength);
         double kmax = k1 / (e * e);
         if (model.tangential == TangentialStiffness::linear) kmax = std::max(kmax, model.kappa * k1);
         limit = std::min(limit, 0.2 * std::numbers::pi * std::sqrt(mstar / kmax));

@@ -121,7 +121,7 @@ System::System(SystemConfig config, MaterialTable materials) : cfg_(config), mat
       c.ct = std::sqrt(4.0 * c.gstar / c.estar);
       c.mu = pp.friction;
       c.mur = pp.rolling_friction;
-      c.ky = 5.0 * std::min(A.yield_strength, B.yield_strength);
+      c.ky = cfg_.model.loading_factor * std::min(A.yield_strength, B.yield_strength);
       c.inv_e2 = 1.0 / (pp.restitution * pp.restitution);
     }
   for (int sx = -1; sx <= 1; ++sx)

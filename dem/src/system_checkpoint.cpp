@@ -40,11 +40,13 @@ using detail::kNoSurface;
 namespace {
 
 constexpr char kMagic[9] = "GTDEMSYS";
-constexpr uint32_t kVersion = 7;  // 2: wall-slot overlaps (ContactSlots); 3: a force field's mass; 4: large
+constexpr uint32_t kVersion = 8;  // 2: wall-slot overlaps (ContactSlots); 3: a force field's mass; 4: large
                                   // overlaps; 5: analytic surface ids renumbered, servo stops, plane masks in
                                   // z; 6: analytic walls and force hooks as extension points (hooks.hpp),
                                   // external_force per sphere; 7: pinches (guards.hpp) for the large
-                                  // overlaps, the guards no longer written (not state)
+                                  // overlaps, the guards no longer written (not state); 8: the hysteretic
+                                  // law's loading factor (7 is read as EDEM's 5)
+constexpr uint32_t kOldestVersion = 7;
 constexpr int kShiftCodes = 27;
 
 // A forgotten member: these sizes change when a member is added to (or removed from) a class whose state the
@@ -59,13 +61,13 @@ constexpr int kShiftCodes = 27;
 // 2768 + profile_ (a benchmark's clock), contact/particle_balance_ (the threads' shares), block_sums_
 // (scratch of a force pass), wall_budget_, analytic_phase_last_ and group_of_ (the wall pass's query
 // skipping), thread_choice_ and step_threads_ (the threads of a step): none of them is state, none is written
-GT_CKPT_SIZE(System, 3152);
+GT_CKPT_SIZE(System, 3160);
 GT_CKPT_SIZE(Particles, 336);
 GT_CKPT_SIZE(RigidBodies, 288);
 GT_CKPT_SIZE(Wall, 224);  // + mask.max_abs_x: configuration from the case, not written (system.hpp)
-GT_CKPT_SIZE(SystemConfig, 152);
+GT_CKPT_SIZE(SystemConfig, 160);
 GT_CKPT_SIZE(Box, 56);
-GT_CKPT_SIZE(ContactModel, 24);
+GT_CKPT_SIZE(ContactModel, 32);
 GT_CKPT_SIZE(Material, 64);
 GT_CKPT_SIZE(PairProperties, 24);
 GT_CKPT_SIZE(MaterialTable, 48);
@@ -164,6 +166,7 @@ void System::save_checkpoint(std::ostream& out) const {
   w.pod(cfg_.dt);
   w.pod(static_cast<int64_t>(cfg_.model.normal)), w.pod(static_cast<int64_t>(cfg_.model.tangential));
   w.pod(cfg_.model.kappa), w.pod(static_cast<int64_t>(cfg_.model.rolling));
+  w.pod(cfg_.model.loading_factor);
   w.pod(cfg_.skin);
   for (int a = 0; a < nm; ++a) {
     const Material& m = mats_[a];
@@ -242,7 +245,7 @@ void System::save_checkpoint(std::ostream& out) const {
 }
 
 void System::restore_checkpoint(std::istream& in, Restore how) {
-  ckpt::Reader r(in, kMagic, kVersion, "System checkpoint");
+  ckpt::Reader r(in, kMagic, kOldestVersion, kVersion, "System checkpoint");
   const bool keep_operating_point = how == Restore::operating_point;
   const SameCase same{r, keep_operating_point};
   const int nm = mats_.size(), nw = num_walls();
@@ -279,6 +282,11 @@ void System::restore_checkpoint(std::istream& in, Restore how) {
   same.i64("config.model.tangential", static_cast<int>(cfg_.model.tangential));
   same.f64("config.model.kappa", cfg_.model.kappa);
   same.i64("config.model.rolling", static_cast<int>(cfg_.model.rolling));
+  if (r.version() >= 8)
+    same.f64("config.model.loading_factor", cfg_.model.loading_factor);
+  else if (cfg_.model.loading_factor != ContactModel::kEdemLoadingFactor)
+    same.differ("config.model.loading_factor", ckpt::num(ContactModel::kEdemLoadingFactor),
+                ckpt::num(cfg_.model.loading_factor));
   const auto skin = r.pod<double>("config.skin");
   if (!(skin >= 0.0)) r.fail("corrupted data: config.skin");
   if (cfg_.skin != 0.0 && std::memcmp(&skin, &cfg_.skin, sizeof skin) != 0)

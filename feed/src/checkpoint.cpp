@@ -241,8 +241,13 @@ void check_same_case(const config::ResolvedCase& c, std::vector<KeyValue> saved,
       throw ConfigError(c.file(), 0, 0, saved[a].path, "(absent)",
                         fmt::format("{}; it had {} = {}", rule, saved[a].path, saved[a].text));
     if (a == saved.size() || here[b].path < saved[a].path) {
-      // a key the case does not state but this build defaults: the checkpoint is from an older build
+      // a key the case does not state but this build defaults: the checkpoint is from an older build;
+      // fine when the default is the behaviour from before the key (config/restart_keys.hpp)
       const bool newer_default = c.entry(here[b].path).defaulted;
+      if (newer_default && config::added_with_the_old_behaviour_as_default(here[b].path)) {
+        ++b;
+        continue;
+      }
       throw ConfigError(
           c.file(), 0, 0, here[b].path, here[b].text,
           newer_default

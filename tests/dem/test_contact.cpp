@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "dem_test_util.hpp"
 #include "granutherm/dem/material.hpp"
@@ -87,6 +89,67 @@ TEST(Hysteretic, WallImpactRestitutionAndLoopDissipation) {
   const double ke0 = 0.5 * s.particles().mass[0];
   // all loss is normal hysteresis against the floor: (1 - e^2) of the impact energy
   EXPECT_NEAR(s.ledger().dissipated[1][kNormalHysteresis], 0.75 * ke0, 0.01 * 0.75 * ke0);
+}
+
+// contact.hysteretic_loading: tabor. A fully plastic contact carries Tabor's mean pressure p = 3 Y over the
+// truncation area pi a^2, a^2 = 2 R* delta (Johnson, Contact Mechanics, 1985, section 6.1): F = 6 pi R* Y
+// delta on first loading, between two unequal spheres and against a wall (R* = R); EDEM's K1 = 5 R* Y carries
+// the mean pressure 5 Y / (2 pi) = 0.80 Y there.
+TEST(Hysteretic, TaborLoadingCarriesThreeYOverTheTruncationArea) {
+  const double Y = 7e7;
+  const MaterialTable mats = two_materials(0.65, 0.5, 0.0, Y);
+  for (const double factor : {ContactModel::kTaborLoadingFactor, ContactModel::kEdemLoadingFactor}) {
+    const double p_mean =
+        factor == ContactModel::kTaborLoadingFactor ? 3.0 * Y : 5.0 * Y / (2.0 * std::numbers::pi);
+    SystemConfig c = open_config(1e-10);
+    c.model.normal = NormalLaw::hysteretic;
+    c.model.rolling = RollingModel::none;
+    c.model.loading_factor = factor;
+    System s(c, mats);
+    s.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}, 1, "floor"));
+    const double r1 = 1.4e-3, r2 = 1.6e-3, d = 0.02 * r1, dw = 0.03 * r2;
+    s.add_particle(1, 0, r1, {0, 0, 0.01});
+    s.add_particle(2, 0, r2, {r1 + r2 - d, 0, 0.01});
+    s.add_particle(3, 0, r2, {0.005, 0, r2 - dw});
+    s.step();  // the forces at the positions after one (tiny) step
+    const auto& p = s.particles();
+    auto at = [&](long long id) {
+      for (size_t i = 0; i < p.size(); ++i)
+        if (p.id[i] == id) return i;
+      return p.size();
+    };
+    const size_t a = at(1), b = at(2), w = at(3);
+    const double rstar = r1 * r2 / (r1 + r2);
+    const double d_now = r1 + r2 - norm(p.x[b] - p.x[a]);
+    EXPECT_NEAR(p.force[b].x / (std::numbers::pi * 2.0 * rstar * d_now), p_mean, 1e-9 * p_mean) << factor;
+    const double dw_now = r2 - p.x[w].z;
+    EXPECT_NEAR(p.force[w].z / (std::numbers::pi * 2.0 * r2 * dw_now), p_mean, 1e-9 * p_mean) << factor;
+  }
+}
+
+// A checkpoint keeps the loading factor: a run restored under the other law is refused, naming it.
+TEST(Hysteretic, CheckpointRefusesTheOtherLoadingStiffness) {
+  const MaterialTable mats = two_materials(0.65, 0.5, 0.0, 7e7);
+  SystemConfig c = open_config(1e-7);
+  c.model.normal = NormalLaw::hysteretic;
+  c.model.loading_factor = ContactModel::kTaborLoadingFactor;
+  System tabor(c, mats);
+  tabor.add_particle(1, 0, kR, {0, 0, 0});
+  std::ostringstream o(std::ios::binary);
+  tabor.save_checkpoint(o);
+  c.model.loading_factor = ContactModel::kEdemLoadingFactor;
+  System edem(c, mats);
+  std::istringstream in(o.str(), std::ios::binary);
+  try {
+    edem.restore_checkpoint(in);
+    ADD_FAILURE() << "restored a tabor checkpoint into an edem System";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("config.model.loading_factor"), std::string::npos) << e.what();
+  }
+  c.model.loading_factor = ContactModel::kTaborLoadingFactor;
+  System again(c, mats);
+  std::istringstream in2(o.str(), std::ios::binary);
+  EXPECT_NO_THROW(again.restore_checkpoint(in2));
 }
 
 TEST(HertzMindlin, ElasticCollisionEnergyErrorShrinksWithDtSquared) {

@@ -22,10 +22,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# the quickstart as this study measured it (2026-12): the outlet zone, 1.5 s from a filled channel; the
-# quickstart itself has since moved to the plate and runs until stationary (issue 19)
+# the quickstart as this study measured it (2026-12): the outlet zone, 1.5 s from a filled channel, EDEM's
+# loading stiffness; the quickstart itself has since moved to the plate, runs until stationary and uses the
+# plastic loading stiffness (issue 19)
 ZONE_QUICKSTART = ["outlet.back_pressure_by=zone", "feed_run.until=duration", "feed_run.duration=1.5 s",
-                   "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel"]
+                   "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel", "contact.hysteretic_loading=edem"]
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 

@@ -37,10 +37,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-# the quickstart as this study measured it (2026-12): the zone, 300 rpm, 1.5 s from a filled channel; the
-# quickstart itself has since moved to the plate, 600 rpm and until stationary (issue 19)
+# the quickstart as this study measured it (2026-12): the zone, 300 rpm, 1.5 s from a filled channel, EDEM's
+# loading stiffness; the quickstart itself has since moved to the plate, 600 rpm, until stationary and the
+# plastic loading stiffness (issue 19)
 ZONE_QUICKSTART = ["outlet.back_pressure_by=zone", "screw.speed=300 rpm", "feed_run.until=duration",
-                   "feed_run.duration=1.5 s", "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel"]
+                   "feed_run.duration=1.5 s", "feed_run.measure_after=0.9 s", "feed_run.initial_fill=channel",
+                   "contact.hysteretic_loading=edem"]
 
 
 def run(binary, case, out, jobs, sets=()):

@@ -87,6 +87,9 @@ class Reader {
  public:
   /// Reads and checks the magic, the format version and the byte-order mark. `what` starts every message.
   Reader(std::istream& in, const char (&magic)[9], uint32_t version, std::string what)
+      : Reader(in, magic, version, version, std::move(what)) {}
+  /// As above, reading any format version from `oldest` to `version` (version() says which).
+  Reader(std::istream& in, const char (&magic)[9], uint32_t oldest, uint32_t version, std::string what)
       : i_(in), what_(std::move(what)) {
     char m[8];
     bytes(m, 8, "magic");
@@ -101,10 +104,14 @@ class Reader {
       fail(bom == 0x04030201u ? "written on a machine of the other byte order"
                               : "corrupted header (byte-order mark)");
     }
-    if (v != version)
-      fail("format version " + std::to_string(v) + ", this build reads version " + std::to_string(version) +
+    if (v < oldest || v > version)
+      fail("format version " + std::to_string(v) + ", this build reads version " +
+           (oldest == version ? std::to_string(version)
+                              : std::to_string(oldest) + " to " + std::to_string(version)) +
            " (written by an incompatible build)");
+    version_ = v;
   }
+  uint32_t version() const { return version_; }
   [[noreturn]] void fail(const std::string& msg) const { throw CheckpointError(what_ + ": " + msg); }
   void bytes(void* p, size_t n, const char* field) {
     i_.read(static_cast<char*>(p), static_cast<std::streamsize>(n));
@@ -185,6 +192,7 @@ class Reader {
   std::string what_;
   uint64_t h_ = kFnvOffset;
   size_t pos_ = 0;
+  uint32_t version_ = 0;
 };
 
 }  // namespace gt::ckpt

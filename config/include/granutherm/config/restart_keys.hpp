@@ -31,6 +31,14 @@ inline constexpr std::array<std::string_view, 14> kRestartMayChange = {
 
 bool restart_may_change(const std::string& path);
 
+/// Keys added after checkpoints were written whose default is the behaviour from before they existed: a
+/// checkpoint that lacks one continues when the case leaves it at its default (a stated value, or an older
+/// build's checkpoint against another value, is still refused).
+inline constexpr std::array<std::string_view, 1> kAddedWithTheOldBehaviourAsDefault = {
+    "contact.hysteretic_loading"};  // edem, K1 = 5 R* Y: the only law before (2026-12-22)
+
+bool added_with_the_old_behaviour_as_default(const std::string& path);
+
 /// The keys a warm start (--start-from) may change besides those: the operating point (screw speed, back
 /// pressure, the pairs' frictions and restitution), heat, what is run and written, the DoE's and the
 /// baseline's settings. The machine (geometry, outlet kind, granules, materials, contact law, hopper) must

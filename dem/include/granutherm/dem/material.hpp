@@ -40,6 +40,12 @@ struct ContactModel {
   TangentialStiffness tangential = TangentialStiffness::linear;
   double kappa = 2.0 / 7.0;  ///< k_t / K1 for the linear rule [-]
   RollingModel rolling = RollingModel::cdt;
+  /// The hysteretic law's loading stiffness K1 = loading_factor R* min(Y1, Y2) [N/m]: 5 in EDEM's
+  /// Hysteretic Spring; 6 pi for a fully plastic contact at Tabor's mean pressure 3Y
+  /// (docs/physics/contact-laws.md#loading-stiffness).
+  double loading_factor = kEdemLoadingFactor;
+  static constexpr double kEdemLoadingFactor = 5.0;
+  static constexpr double kTaborLoadingFactor = 6.0 * 3.14159265358979323846;
 };
 
 /// Material list plus a symmetric pair table over all materials.
