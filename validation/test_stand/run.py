@@ -81,6 +81,11 @@ def run_point(a, p, n, outlet):
     return out
 
 
+# runs of an earlier version of the case, kept on the page for what they showed
+SUPERSEDED = {"p36_n150_chamber8_edem": "the case's first plate: an 8 mm chamber and EDEM's K1 = 5 R* Y; stopped at "
+                                        "3.85 s when the case moved to a 1.5 mm chamber and the plastic K1 = 6 pi "
+                                        "R* Y, validation/report/plate_chamber.md"}
+
 # the case's granules: 3 mm PA6 spheres (nominal mass for the progress of unfinished points)
 GRANULE_KG = 1150.0 * 4.0 / 3.0 * math.pi * 1.5e-3 ** 3
 MEASURE_AFTER_S = 0.8
@@ -120,13 +125,42 @@ def progress_lines():
         if not f.endswith(".progress.csv") or os.path.exists(os.path.join(KEEP, f[:-13] + ".json")):
             continue
         rows = [r.split(",") for r in open(os.path.join(KEEP, f)).read().split("\n")[1:] if r]
-        lines += ["", f"### {f[:-13]}: still running, reached t = {float(rows[-1][0]):.2f} s" if rows else "",
+        if not rows:
+            continue
+        current = f[:-13] in [name(p, n) for p, n in PLATE] + [name(36, 150, z) for z in ZONES]
+        state = "still running" if current else f"stopped and superseded ({SUPERSEDED.get(f[:-13], '')})"
+        lines += ["", f"### {f[:-13]}: {state}, reached t = {float(rows[-1][0]):.2f} s",
                   "", "Whole revolutions from measure_after on, from run.h5's time series (throughput from the "
                   "granule count and the nominal 3 mm granule mass; not the run's own verdict, which comes "
                   "with its summary).", "",
                   "| revolution ends [s] | throughput [kg/h] | torque [N m] | drive power [W] | granules in |",
                   "|---|---|---|---|---|"] + [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} |" for r in rows]
     return (["", "## Points still running"] + lines) if lines else []
+
+
+def sanity(s):
+    """docs/physics/sanity-bounds.md#how-the-code-checks-them: the bounds a point breaks (empty: none)."""
+    out = []
+    def check(what, ok):
+        if not ok:
+            out.append(what)
+    eb, bath = s.get("enthalpy_balance_W", {}), s.get("water_bath", {})
+    if "granule_outlet_T_mean_degC" in s:
+        dT = s["granule_outlet_T_mean_degC"] - s["granule_feed_T_degC"]
+        check(f"heating {dT:.1f} K outside 1-40 K", 1.0 <= dT <= 40.0)
+    if eb:
+        check("m_dot dh >= W_diss - pressure work", eb["m_dot_dh"] < eb["W_diss"] - eb["pressure_work"])
+        check("Q_dot >= 0 with a cooled barrel", eb["Q_dot"] < 0.0)
+        check(f"enthalpy balance {100 * eb['residual_rel']:.2f} % beyond 1 %", abs(eb["residual_rel"]) <= 0.01)
+    if bath:
+        rise = bath["T_mix_degC"] - bath["T_water0_degC"]
+        check(f"bath rise {rise:.2f} K outside 0-2 K", 0.0 < rise < 2.0)
+    led = s.get("energy_ledger_J", {}).get("residual_rel", 0.0)
+    check(f"energy ledger {led:.1e} beyond 1e-3", abs(led) <= 1e-3)
+    check(f"torque {s['torque_Nm']:.3g} N m outside 10-500", 10.0 <= s["torque_Nm"] <= 500.0)
+    check(f"drive power {s['drive_power_W']:.4g} W outside 1-15 kW", 1e3 <= s["drive_power_W"] <= 15e3)
+    check(f"throughput {s['throughput_kg_per_h']:.3g} kg/h outside 10-100", 10.0 <= s["throughput_kg_per_h"] <= 100.0)
+    return out
 
 
 def fmt_se(s, key, se_key, scale=1.0, digits=3):
@@ -198,13 +232,14 @@ def page():
              "**stationary** says whether the window passed every criterion of docs/feed-section.md#run-until-"
              "stationary. A point not yet run says so.", "",
              "| point | outlet | stationary | window [rev] | ended by | throughput [kg/h] | torque [N m] | "
-             "drive power [W] | specific [J/g] | block flow [kg/h, W] | wall time [min] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "drive power [W] | specific [J/g] | block flow [kg/h, W] | wall time [min] | sanity bounds "
+             "(docs/physics/sanity-bounds.md; the issue's targets: ledger 1e-3, balance 1 %) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     split_lines, heat_lines, done = [], [], []
     for nm, p, n, outlet in rows:
         f = os.path.join(KEEP, nm + ".json")
         if not os.path.exists(f):
-            lines.append(f"| {p} bar, {n} rpm | {outlet} | not run yet | | | | | | | | |")
+            lines.append(f"| {p} bar, {n} rpm | {outlet} | not run yet | | | | | | | | | |")
             continue
         s = json.load(open(f))
         done.append((f"{p} bar, {n} rpm" + ("" if outlet == "plate" else f", {outlet}"), p, n, s))
@@ -218,7 +253,7 @@ def page():
             f"{fmt_se(s, 'throughput_kg_per_h', 'throughput_std_error_kg_per_h')} | "
             f"{fmt_se(s, 'torque_Nm', 'torque_std_error_Nm')} | {fmt_se(s, 'drive_power_W', 'drive_power_std_error_W')} | "
             f"{fmt_se(s, 'specific_drive_power_J_per_g', 'specific_drive_power_std_error_J_per_g')} | {bft} | "
-            f"{s.get('wall_time_s', 0) / 60:.1f} |")
+            f"{s.get('wall_time_s', 0) / 60:.1f} | {'; '.join(sanity(s)) or 'all within'} |")
         part = s.get("power_by_partner_W", {})
         split_lines.append(f"| {p} bar, {n} rpm, {outlet} | " + " | ".join(
             f"{part.get(k, 0):.3g}" for k in PARTNERS) + " |")
