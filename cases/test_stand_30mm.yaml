@@ -21,9 +21,12 @@
 # 36-164 bar, external friction 0.1-0.4, granules 2-4 mm (L/D 1-2 for cylinders).
 # Why it conveys: a smooth bore with barrel friction 0.4 against a screw at 0.1 builds the pressure by
 # block-flow theory (`granutherm check` prints the stall check: it can build 36 bar over 6 D); with equal
-# frictions it stalls (docs/blockflow.md). Open (issue 19): whether every corner of the seed's window
-# conveys on this smooth bore; the stand most likely has a grooved feed bush, which the block-flow check
-# does not model yet.
+# frictions it stalls (docs/blockflow.md). Open (issue 19): a configuration in which every corner of the
+# seed's window conveys. Measured at 164 bar on the reduced stand (validation/report/seed_corners.md): with
+# equal frictions the smooth bore stalls at F = 0.1 but conveys at F = 0.4 (39 kg/h, where block flow says
+# it stalls); 4 axial grooves (5 x 4.5 mm) make F = 0.1 convey (about 100 kg/h) but crushed granules at
+# F = 0.4, and the hopper's front wall has no opening for a groove under the window yet (energy created
+# there), so no grooves are chosen here.
 # How it runs: from a compacted channel fill (a lattice, 1.8 times the loose fill's granules), the window
 # opens once 4 revolutions are steady and the run stops once the window is steady with standard errors
 # below 3 % (docs/feed-section.md#run-until-stationary), at the latest at 12 s. Another operating point of
