@@ -54,8 +54,15 @@ def history(out, ts, s):
     if meas.any():
         for a in ax:
             a.axvspan(t[meas][0], t[-1], color="0.9", zorder=0)
-    fig.suptitle(f"{s.get('case', '')}: measurement window shaded; "
-                 f"{s['throughput_kg_per_h']:.3g} kg/h, {s['drive_power_W']:.3g} W")
+    # every number with its standard error and whether its window was stationary
+    st = s.get("stationarity", {})
+    verdict = "" if not st else ("stationary" if st.get("stationary") else "NOT stationary")
+
+    def pm(key, unit):
+        se = s.get(key.replace("_kg_per_h", "_std_error_kg_per_h").replace("_W", "_std_error_W"))
+        return f"{s[key]:.3g} ± {se:.2g} {unit}" if se is not None else f"{s[key]:.3g} {unit}"
+    fig.suptitle(f"{s.get('case', '')}: measurement window shaded; {pm('throughput_kg_per_h', 'kg/h')}, "
+                 f"{pm('drive_power_W', 'W')}" + (f" ({verdict})" if verdict else ""))
     fig.tight_layout()
     path = os.path.join(out, "feed_history.png")
     fig.savefig(path, dpi=110)
